@@ -1,0 +1,3 @@
+from fossen_cli.cli import main
+
+main()

@@ -1,0 +1,1 @@
+"""Analyses: functions of a model that return small frozen result objects."""

@@ -1,0 +1,279 @@
+"""Modal analysis: eigenvalues of each subsystem, named from the physics.
+
+The naming rule (one place, documented in the README)
+----------------------------------------------------
+1. Eigenvalues and right eigenvectors V come from ``numpy.linalg.eig``; the left
+   eigenvectors are the rows of V⁻¹. The participation of state k in mode i is
+   ``|V[k, i] · V⁻¹[i, k]|`` normalised over k (Pérez-Arriaga participation
+   factors: independent of the states' units, unlike eigenvector magnitudes).
+   A complex pair is one mode.
+2. A mode whose participation lies mostly (> 50 %) in ``actuator``, ``filter`` or
+   ``integrator`` states is labelled with that role and never named as a vehicle mode.
+3. A rigid-body mode is longitudinal or lateral by which group of physical quantities
+   carries more of its participation (longitudinal: u, V, alpha, w, q, theta, h;
+   lateral: beta, v, p, r, phi, psi). Neither → ``unidentified``.
+4. Longitudinal: an oscillatory mode carried mostly by speed and pitch attitude
+   (u, V, theta, h) is the phugoid; one carried mostly by incidence and pitch rate
+   (alpha, w, q) is the short period. Real roots left over are the split of the
+   missing pair: of the phugoid (named ``tuck`` when a root is unstable, seed 2.10)
+   or of the short period. An oscillatory mode with no clear majority (both shares
+   ≥ 35 %) while the other two roots are real is the ``third-oscillatory`` mode.
+5. Lateral: the oscillatory mode with the most sideslip and yaw (beta, v, r) is the
+   Dutch roll. Of the real roots, the one with the largest roll-rate (p) participation
+   is the roll subsidence, the slowest remaining one is the spiral.
+6. Anything the rules do not place (a second lateral oscillation, extra real roots, a
+   defective eigenvector matrix) is ``unidentified``: never guessed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fossen_cli.analysis.linear import LinearSubsystem, linear_subsystems
+from fossen_cli.models.base import Model
+
+__all__ = ["Mode", "SubsystemModes", "ModesResult", "modes", "subsystem_modes", "mode_metrics",
+           "MODE_NAMES"]
+
+MODE_NAMES = ("phugoid", "short-period", "roll", "spiral", "dutch-roll", "actuator", "filter",
+              "integrator", "unidentified", "tuck", "third-oscillatory")
+
+_LON = {"u", "V", "alpha", "w", "q", "theta", "h"}
+_LAT = {"beta", "v", "p", "r", "phi", "psi"}
+_PHUGOID = {"u", "V", "theta", "h"}
+_SHORT = {"alpha", "w", "q"}
+_DUTCH = {"beta", "v", "r"}
+_ROLL = {"p"}
+
+_IMAG_TOL = 1e-9  # relative: |Im λ| below this × |λ| is a real root
+_COND_MAX = 1e10  # eigenvector matrix worse than this is (nearly) defective
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode: a real root or a complex pair, with its characteristic figures.
+
+    Times are None where they do not apply (no oscillation, neutral stability).
+    ``participation`` maps state names to their share (sums to 1).
+    """
+
+    name: str
+    eigenvalues: tuple[complex, ...]
+    wn: float
+    zeta: float | None
+    natural_period_s: float | None
+    period_s: float | None
+    time_constant_s: float | None
+    time_to_half_s: float | None
+    time_to_double_s: float | None
+    stable: bool
+    participation: dict = field(default_factory=dict)
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class SubsystemModes:
+    name: str
+    states: tuple[str, ...]
+    modes: tuple[Mode, ...]
+
+
+@dataclass(frozen=True)
+class ModesResult:
+    vehicle: str
+    kind: str
+    subsystems: tuple[SubsystemModes, ...]
+
+    def mode(self, name: str, subsystem: str | None = None) -> Mode:
+        """The single mode called ``name`` (in ``subsystem`` if given)."""
+        found = [m for s in self.subsystems if subsystem in (None, s.name)
+                 for m in s.modes if m.name == name]
+        if len(found) != 1:
+            raise KeyError(f"{len(found)} modes named {name!r}")
+        return found[0]
+
+
+def mode_metrics(lam: complex) -> dict:
+    """ωn, ζ, periods, time constant and time to half/double of one eigenvalue."""
+    re, im = float(np.real(lam)), abs(float(np.imag(lam)))
+    wn = math.hypot(re, im)
+    oscillatory = im > 0.0
+    return {
+        "wn": wn,
+        "zeta": (-re / wn) if wn > 0 else None,
+        "natural_period_s": 2 * math.pi / wn if oscillatory else None,
+        "period_s": 2 * math.pi / im if oscillatory else None,
+        "time_constant_s": 1.0 / abs(re) if re != 0 else None,
+        "time_to_half_s": math.log(2) / -re if re < 0 else None,
+        "time_to_double_s": math.log(2) / re if re > 0 else None,
+        "stable": re < 0,
+    }
+
+
+@dataclass
+class _Raw:
+    eigenvalues: tuple[complex, ...]
+    share: dict  # state name -> participation
+    name: str = ""
+    note: str = ""
+
+    @property
+    def lam(self) -> complex:
+        return self.eigenvalues[0]
+
+    @property
+    def oscillatory(self) -> bool:
+        return len(self.eigenvalues) == 2
+
+
+def _raw_modes(sub: LinearSubsystem) -> tuple[list[_Raw], bool]:
+    lam, V = np.linalg.eig(sub.A)
+    names = sub.state_names
+    defective = np.linalg.cond(V) > _COND_MAX
+    if defective:
+        P = np.abs(V)  # left eigenvectors are meaningless: fall back, and name nothing
+    else:
+        P = np.abs(V * np.linalg.inv(V).T)
+    P = P / np.maximum(P.sum(axis=0, keepdims=True), 1e-300)
+    used = np.zeros(len(lam), bool)
+    raws = []
+    for i in np.argsort(np.abs(lam), kind="stable"):
+        if used[i]:
+            continue
+        used[i] = True
+        scale = max(abs(lam[i]), 1e-12)
+        if abs(lam[i].imag) > _IMAG_TOL * scale:
+            cand = [j for j in range(len(lam)) if not used[j]]
+            j = min(cand, key=lambda j: abs(lam[j] - np.conj(lam[i])))
+            used[j] = True
+            pair = sorted((complex(lam[i]), complex(lam[j])), key=lambda z: -z.imag)
+            share = 0.5 * (P[:, i] + P[:, j])
+            raws.append(_Raw(tuple(pair), dict(zip(names, share, strict=False))))
+        else:
+            raws.append(_Raw((complex(lam[i].real, 0.0),), dict(zip(names, P[:, i], strict=False))))
+    return raws, defective
+
+
+def _share(raw: _Raw, sub: LinearSubsystem, quantities: set) -> float:
+    return sum(raw.share[s.name] for s in sub.states
+               if s.role == "rigid-body" and s.meaning in quantities)
+
+
+def _name_longitudinal(lon: list[_Raw], sub: LinearSubsystem) -> None:
+    osc = [m for m in lon if m.oscillatory]
+    real = [m for m in lon if not m.oscillatory]
+    speed = {id(m): _share(m, sub, _PHUGOID) for m in lon}
+    pitch = {id(m): _share(m, sub, _SHORT) for m in lon}
+
+    def split(roots: list[_Raw], what: str) -> None:
+        unstable = any(r.lam.real > 0 for r in roots)
+        for r in roots:
+            if what == "phugoid" and unstable:
+                r.name, r.note = "tuck", "phugoid split into real roots, one unstable"
+            else:
+                r.name, r.note = what, f"{what} split into real roots"
+
+    if len(osc) == 2 and not real:
+        sp = max(osc, key=lambda m: pitch[id(m)] - speed[id(m)])
+        ph = osc[0] if osc[1] is sp else osc[1]
+        sp.name, ph.name = "short-period", "phugoid"
+    elif len(osc) == 1 and len(real) == 2:
+        m = osc[0]
+        if min(speed[id(m)], pitch[id(m)]) >= 0.35:
+            m.name = "third-oscillatory"
+            for r in real:
+                r.name = "short-period" if pitch[id(r)] > speed[id(r)] else "phugoid"
+                r.note = "real root beside the third oscillatory mode"
+        elif pitch[id(m)] > speed[id(m)]:
+            m.name = "short-period"
+            split(real, "phugoid")
+        else:
+            m.name = "phugoid"
+            split(real, "short-period")
+    elif not osc and len(real) == 4:
+        by_speed = sorted(real, key=lambda r: pitch[id(r)] - speed[id(r)])
+        split(by_speed[:2], "phugoid")
+        split(by_speed[2:], "short-period")
+    for m in lon:
+        if not m.name:
+            m.name, m.note = "unidentified", "longitudinal root the naming rule does not place"
+
+
+def _name_lateral(lat: list[_Raw], sub: LinearSubsystem) -> None:
+    osc = [m for m in lat if m.oscillatory]
+    real = [m for m in lat if not m.oscillatory]
+    if osc:
+        dutch = max(osc, key=lambda m: _share(m, sub, _DUTCH))
+        if _share(dutch, sub, _DUTCH) > _share(dutch, sub, _ROLL | {"phi"}):
+            dutch.name = "dutch-roll"
+    if real:
+        roll = max(real, key=lambda m: _share(m, sub, _ROLL))
+        if _share(roll, sub, _ROLL) > 0.2:
+            roll.name = "roll"
+        rest = [m for m in real if not m.name]
+        if rest:
+            spiral = min(rest, key=lambda m: abs(m.lam))
+            if not roll.name or abs(spiral.lam) < abs(roll.lam):
+                spiral.name = "spiral"
+    for m in lat:
+        if not m.name:
+            m.name, m.note = "unidentified", "lateral root the naming rule does not place"
+
+
+def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
+    """Modes of one linear subsystem, named by the rule in this module's docstring."""
+    raws, defective = _raw_modes(sub)
+    lon, lat = [], []
+    for m in raws:
+        roles: dict[str, float] = {}
+        for s in sub.states:
+            roles[s.role] = roles.get(s.role, 0.0) + m.share[s.name]
+        role = max(roles, key=roles.get)
+        if defective:
+            m.name, m.note = "unidentified", "eigenvectors (nearly) defective: not named"
+        elif role != "rigid-body" and roles[role] > 0.5:
+            m.name = role
+        else:
+            lon_share = _share(m, sub, _LON)
+            lat_share = _share(m, sub, _LAT)
+            if max(lon_share, lat_share) <= 0.5 * roles.get("rigid-body", 0.0):
+                m.name, m.note = "unidentified", "states of unknown meaning dominate"
+            elif lon_share >= lat_share:
+                lon.append(m)
+            else:
+                lat.append(m)
+    _name_longitudinal(lon, sub)
+    _name_lateral(lat, sub)
+    out = []
+    for m in raws:
+        metrics = mode_metrics(m.lam)
+        out.append(Mode(name=m.name, eigenvalues=m.eigenvalues, participation=m.share,
+                        note=m.note, **metrics))
+    return SubsystemModes(sub.name, tuple(sub.state_names), tuple(out))
+
+
+def modes(model: Model) -> ModesResult:
+    """Modal analysis of every subsystem of ``model``'s linear model.
+
+    Parameters
+    ----------
+    model : Model
+        Any model with a linear model (``model.linear``).
+
+    Returns
+    -------
+    ModesResult
+        Per subsystem, one :class:`Mode` per real root or complex pair, slowest first.
+
+    Examples
+    --------
+    >>> from fossen_cli.factory import load_model
+    >>> r = modes(load_model("b767.yaml"))
+    >>> round(r.mode("phugoid").wn, 4)
+    0.0596
+    """
+    subs = tuple(subsystem_modes(s) for s in linear_subsystems(model))
+    return ModesResult(model.name, model.kind, subs)

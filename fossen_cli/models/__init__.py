@@ -1,0 +1,28 @@
+"""Model kinds. Each kind is one module with ``KIND``, ``DESCRIPTION``, ``SCHEMA``
+(the fields its vehicle files have, see :mod:`fossen_cli.vehicles.schema`) and
+``build(vehicle) -> Model``. Adding a kind means writing that module and adding one
+line to :data:`KIND_MODULES`.
+"""
+
+from __future__ import annotations
+
+import importlib
+from types import ModuleType
+
+__all__ = ["KIND_MODULES", "kinds", "kind_module"]
+
+#: kind name -> module implementing it (imported on first use, to keep start-up fast)
+KIND_MODULES = {
+    "aircraft-linear": "fossen_cli.models.aircraft_linear",
+    "state-space": "fossen_cli.models.state_space",
+}
+
+
+def kinds() -> list[str]:
+    """Names of all vehicle kinds."""
+    return list(KIND_MODULES)
+
+
+def kind_module(kind: str) -> ModuleType:
+    """The module implementing ``kind``."""
+    return importlib.import_module(KIND_MODULES[kind])

@@ -1,0 +1,152 @@
+"""The model object every kind builds and every analysis consumes.
+
+A model is ``x' = f(t, x, u)`` with named, unit-carrying states and inputs (the
+solve_ivp shape plus metadata), an operating point, optional subsystems, and, for
+kinds that are linear by construction, the exact python-control ``StateSpace``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import control
+import numpy as np
+
+__all__ = ["Signal", "Subsystem", "Model", "STATE_ROLES", "linear_rhs"]
+
+#: what a state is; only ``rigid-body`` states take part in naming vehicle modes
+STATE_ROLES = ("rigid-body", "actuator", "filter", "integrator")
+
+
+@dataclass(frozen=True)
+class Signal:
+    """A named state, input or output.
+
+    Attributes
+    ----------
+    name : str
+        Name used in files, tables and JSON.
+    unit : str
+        Unit of the value as the model computes it.
+    role : str
+        For states one of :data:`STATE_ROLES`; for inputs and outputs free text.
+    quantity : str or None
+        Physical meaning used by the mode-naming rule (``u``, ``alpha``, ``q``,
+        ``theta``, ``beta``, ``p``, ``r``, ``phi`` ...); defaults to the name.
+    limits : tuple of float or None
+        (min, max) in ``unit`` where the physics limits the value.
+    rate_limit : float or None
+        Largest |rate| in ``unit`` per second (actuators).
+    """
+
+    name: str
+    unit: str
+    role: str = "rigid-body"
+    quantity: str | None = None
+    limits: tuple[float, float] | None = None
+    rate_limit: float | None = None
+    description: str = ""
+
+    @property
+    def meaning(self) -> str:
+        return self.quantity or self.name
+
+
+@dataclass(frozen=True)
+class Subsystem:
+    """A named group of states (and the inputs that drive them)."""
+
+    name: str
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+
+
+@dataclass
+class Model:
+    """``x' = f(t, x, u)`` with metadata.
+
+    Attributes
+    ----------
+    rhs : callable
+        ``rhs(t, x, u) -> xdot`` with 1-D numpy arrays.
+    x0, u0 : ndarray
+        Operating point (equilibrium for linear kinds: zeros).
+    linear : control.StateSpace or None
+        The exact linear model for kinds that are linear by construction.
+    condition : dict
+        Operating condition to show (speed, altitude, ... with units in the keys).
+    """
+
+    name: str
+    kind: str
+    states: tuple[Signal, ...]
+    inputs: tuple[Signal, ...]
+    rhs: Callable[[float, np.ndarray, np.ndarray], np.ndarray]
+    outputs: tuple[Signal, ...] = ()
+    x0: np.ndarray | None = None
+    u0: np.ndarray | None = None
+    subsystems: tuple[Subsystem, ...] = ()
+    linear: control.StateSpace | None = None
+    condition: dict[str, Any] = field(default_factory=dict)
+    parameters: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.x0 is None:
+            self.x0 = np.zeros(len(self.states))
+        if self.u0 is None:
+            self.u0 = np.zeros(len(self.inputs))
+
+    def f(self, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """State derivative at time ``t``."""
+        return self.rhs(t, x, u)
+
+    @property
+    def state_names(self) -> list[str]:
+        return [s.name for s in self.states]
+
+    @property
+    def input_names(self) -> list[str]:
+        return [s.name for s in self.inputs]
+
+    @property
+    def output_names(self) -> list[str]:
+        return [s.name for s in self.outputs]
+
+    def state(self, name: str) -> Signal:
+        return self.states[self.state_names.index(name)]
+
+    @classmethod
+    def from_state_space(
+        cls,
+        name: str,
+        kind: str,
+        sys: control.StateSpace,
+        states: tuple[Signal, ...],
+        inputs: tuple[Signal, ...],
+        outputs: tuple[Signal, ...],
+        **kwargs: Any,
+    ) -> Model:
+        """A model whose right-hand side is ``A x + B u``."""
+        return cls(
+            name=name,
+            kind=kind,
+            states=states,
+            inputs=inputs,
+            outputs=outputs,
+            rhs=linear_rhs(np.asarray(sys.A), np.asarray(sys.B)),
+            linear=sys,
+            **kwargs,
+        )
+
+
+def linear_rhs(A: np.ndarray, B: np.ndarray):
+    """``f(t, x, u) = A x + B u`` as a closure over copies of A and B."""
+    A = np.array(A, dtype=float)
+    B = np.array(B, dtype=float)
+
+    def rhs(t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return A @ x + B @ u
+
+    return rhs

@@ -1,0 +1,1 @@
+"""Output: terminal tables, JSON documents, CSV files and figures."""

@@ -1,0 +1,79 @@
+"""`fossen show` and `fossen vehicles`: what the factory built, in words and numbers."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fossen_cli.analysis.linear import linear_subsystems
+from fossen_cli.models.base import Model, Signal
+from fossen_cli.output.table import format_table
+
+__all__ = ["show_text", "show_json", "vehicles_text"]
+
+
+def _limits(s: Signal) -> str:
+    return "" if s.limits is None else f"[{s.limits[0]:g}, {s.limits[1]:g}]"
+
+
+def _matrix_text(M: np.ndarray, rows: list[str], cols: list[str]) -> str:
+    cells = [[r] + [f"{v + 0.0:.6g}" for v in row] for r, row in zip(rows, M, strict=False)]
+    return format_table([""] + cols, cells, right=[False] + [True] * len(cols))
+
+
+def show_text(model: Model) -> str:
+    """Kind, states, inputs, condition and the A/B matrices per subsystem."""
+    out = [f"{model.name}: kind {model.kind}"]
+    vehicle = model.parameters.get("vehicle")
+    if vehicle is not None:
+        out.append(f"  {vehicle.description}")
+        out.append(f"  file: {vehicle.file}")
+    out.append("\nstates")
+    out.append(format_table(
+        ["name", "unit", "role", "description"],
+        [[s.name, s.unit, s.role, s.description] for s in model.states]))
+    out.append("\ninputs")
+    out.append(format_table(
+        ["name", "unit", "limits", "description"],
+        [[s.name, s.unit, _limits(s), s.description] for s in model.inputs]))
+    if model.condition:
+        out.append("\noperating condition")
+        out.append(format_table(["quantity", "value"],
+                                [[k, f"{v:g}" if isinstance(v, float) else str(v)]
+                                 for k, v in model.condition.items()], right=[False, True]))
+    if model.linear is not None:
+        for sub in linear_subsystems(model):
+            out.append(f"\n{sub.name}: A")
+            out.append(_matrix_text(sub.A, sub.state_names, sub.state_names))
+            out.append(f"\n{sub.name}: B")
+            out.append(_matrix_text(sub.B, sub.state_names, [s.name for s in sub.inputs]))
+    return "\n".join(out)
+
+
+def _signal(s: Signal) -> dict:
+    return {"name": s.name, "unit": s.unit, "role": s.role, "limits": s.limits,
+            "description": s.description}
+
+
+def show_json(model: Model) -> dict:
+    """``fossen show --json``."""
+    doc = {
+        "vehicle": model.name,
+        "kind": model.kind,
+        "states": [_signal(s) for s in model.states],
+        "inputs": [_signal(s) for s in model.inputs],
+        "outputs": [_signal(s) for s in model.outputs],
+        "condition": model.condition,
+        "subsystems": [],
+    }
+    if model.linear is not None:
+        doc["subsystems"] = [{"name": s.name, "states": s.state_names,
+                              "inputs": [i.name for i in s.inputs], "A": s.A, "B": s.B}
+                             for s in linear_subsystems(model)]
+    return doc
+
+
+def vehicles_text(rows: list[dict]) -> str:
+    """The table of bundled vehicles."""
+    return format_table(["file", "name", "kind", "description", "source"],
+                        [[r["file"], r["name"], r["kind"], r["description"], r["source"]]
+                         for r in rows])

@@ -1,0 +1,33 @@
+"""Plain-text tables for the terminal."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+__all__ = ["format_table", "fmt", "fmt_time"]
+
+
+def fmt(value: float | None, spec: str = ".4f") -> str:
+    """A number, or an en dash where it does not apply."""
+    return "–" if value is None else format(value, spec)
+
+
+def fmt_time(value: float | None) -> str:
+    """Times with four significant digits (105.4, 3.000, 0.2766)."""
+    return "–" if value is None else format(value, "#.4g").rstrip(".")
+
+
+def format_table(headers: Sequence[str], rows: Sequence[Sequence[str]], right: Sequence[bool]
+                 | None = None) -> str:
+    """Columns padded to width; numbers right-aligned where ``right`` says so."""
+    right = right or [False] * len(headers)
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
+              for i, h in enumerate(headers)]
+
+    def line(cells):
+        return "  ".join(c.rjust(w) if r else c.ljust(w)
+                         for c, w, r in zip(cells, widths, right, strict=False)).rstrip()
+
+    out = [line(headers), line(["-" * w for w in widths])]
+    out += [line(r) for r in rows]
+    return "\n".join(out)

@@ -1,0 +1,73 @@
+"""Unit conversions: the one place where ft, lb, deg and knots meet SI.
+
+Models compute in radians. Vehicle files may state lengths in ft or m, masses in
+lb, slug or kg, and angles in rad or deg; each model asks this module for the
+factor instead of writing a constant of its own.
+"""
+
+from __future__ import annotations
+
+import math
+
+__all__ = [
+    "LENGTH",
+    "MASS",
+    "ANGLE",
+    "DEG",
+    "G0",
+    "to_si",
+    "deg",
+    "rad",
+    "per_rad_factor",
+]
+
+#: metres per unit of length
+LENGTH = {"m": 1.0, "ft": 0.3048, "km": 1000.0, "nmi": 1852.0}
+#: kilograms per unit of mass
+MASS = {"kg": 1.0, "lb": 0.45359237, "slug": 14.593902937}
+#: radians per unit of angle
+ANGLE = {"rad": 1.0, "deg": math.pi / 180.0}
+#: speeds in metres per second per unit
+SPEED = {"m/s": 1.0, "ft/s": 0.3048, "kn": 1852.0 / 3600.0, "km/h": 1.0 / 3.6}
+#: radians per degree
+DEG = math.pi / 180.0
+#: standard gravity (m/s^2)
+G0 = 9.80665
+
+_TABLES = {"length": LENGTH, "mass": MASS, "angle": ANGLE, "speed": SPEED}
+
+
+def to_si(value: float, quantity: str, unit: str) -> float:
+    """Convert ``value`` given in ``unit`` of ``quantity`` (length, mass, angle, speed) to SI."""
+    return value * _TABLES[quantity][unit]
+
+
+def deg(value_rad):
+    """Radians to degrees (works on arrays)."""
+    return value_rad / DEG
+
+
+def rad(value_deg):
+    """Degrees to radians (works on arrays)."""
+    return value_deg * DEG
+
+
+def per_rad_factor(angle_unit: str, equation_angular: bool, variable_angular: bool) -> float:
+    """Factor turning a derivative stated per ``angle_unit`` into one per radian.
+
+    A derivative D in ``y' = D x`` changes with the angle unit only through the
+    angular quantities it connects. With k radians per unit, ``y_unit = y_rad / k``:
+    if y is angular and x is not, D_rad = D_unit * k; if x is angular and y is not,
+    D_rad = D_unit / k; if both or neither are angular, D is unchanged.
+
+    Parameters
+    ----------
+    angle_unit : {'rad', 'deg'}
+        The unit the file states its angles in.
+    equation_angular : bool
+        Whether the differentiated quantity (y) is an angle or angular rate.
+    variable_angular : bool
+        Whether the variable (x) is an angle, angular rate or surface deflection.
+    """
+    k = ANGLE[angle_unit]
+    return k ** (int(equation_angular) - int(variable_angular))

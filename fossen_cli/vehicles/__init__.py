@@ -1,0 +1,143 @@
+"""Vehicle files: finding them, reading them with line numbers, validating them.
+
+A vehicle file is one YAML mapping with a common header (``name``, ``kind``,
+``description``, ``source``, ``notes``, ``units``) and the sections its kind declares
+in its model module's ``SCHEMA``. :func:`load_vehicle` returns a :class:`Vehicle`
+whose ``data`` is already checked; the model factory turns it into a model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fossen_cli.errors import InputError, VehicleFileError
+from fossen_cli.vehicles.schema import Section, String, check, suggest
+from fossen_cli.vehicles.yamlsrc import Located, load_located
+
+__all__ = ["Vehicle", "load_vehicle", "resolve_vehicle_path", "bundled_dir", "bundled_vehicles",
+           "HEADER"]
+
+UNIT_CHOICES = {
+    "length": ("m", "ft"),
+    "angle": ("rad", "deg"),
+    "mass": ("kg", "lb", "slug"),
+    "time": ("s",),
+}
+
+#: fields every vehicle file has, whatever its kind
+HEADER = {
+    "name": String(doc="short name used in tables and reports"),
+    "kind": String(doc="model kind; see `fossen vehicles` / README"),
+    "description": String(doc="one line saying what the vehicle is"),
+    "source": String(doc="citation of the data and how it was obtained"),
+    "notes": String(required=False, default="", doc="anything else a user should know"),
+    "units": Section(
+        required=False,
+        default={"length": "m", "angle": "rad", "mass": "kg", "time": "s"},
+        fields={
+            k: String(required=False, default=v[0], choices=v) for k, v in UNIT_CHOICES.items()
+        },
+        doc="units the file's numbers are in",
+    ),
+}
+
+
+@dataclass
+class Vehicle:
+    """A checked vehicle file."""
+
+    path: Path
+    name: str
+    kind: str
+    description: str
+    source: str
+    notes: str
+    units: dict
+    data: dict
+    src: Located
+
+    def error(self, path: tuple, message: str) -> VehicleFileError:
+        """An error located at ``path`` of this file (raise it)."""
+        return self.src.error(path, message)
+
+    @property
+    def file(self) -> str:
+        return self.src.file
+
+
+def bundled_dir() -> Path:
+    """Folder of the bundled vehicle files (installed copy, else the source checkout)."""
+    here = Path(__file__).resolve().parent.parent
+    for candidate in (here / "_bundled" / "vehicles", here.parent / "vehicles"):
+        if candidate.is_dir():
+            return candidate
+    raise InputError("bundled vehicles not found: the installation is incomplete")
+
+
+def bundled_vehicles() -> list[Path]:
+    """Paths of the bundled vehicle files, sorted by name."""
+    return sorted(bundled_dir().glob("*.yaml"))
+
+
+def resolve_vehicle_path(name: str) -> Path:
+    """An existing path as given, else the bundled vehicle of that name (``.yaml`` optional)."""
+    path = Path(name)
+    if path.exists():
+        return path
+    folder = bundled_dir()
+    for candidate in (folder / name, folder / f"{name}.yaml"):
+        if candidate.is_file() and not path.parent.parts:
+            return candidate
+    names = [p.name for p in bundled_vehicles()]
+    raise InputError(
+        f"{name}: no such file, and no bundled vehicle of that name{suggest(name, names)}"
+        f" (bundled: {', '.join(names)})"
+    )
+
+
+def load_vehicle(name: str | Path) -> Vehicle:
+    """Find, read and validate a vehicle file.
+
+    Parameters
+    ----------
+    name : str or Path
+        A path, or the name of a bundled vehicle (``b767.yaml`` or ``b767``).
+
+    Raises
+    ------
+    VehicleFileError
+        With file, line, field and problem for any bad input.
+    """
+    from fossen_cli.models import kind_module, kinds
+
+    path = resolve_vehicle_path(str(name))
+    shown = str(name) if Path(str(name)).exists() else str(path)
+    src = load_located(path, shown_as=shown)
+    if not isinstance(src.data, dict):
+        raise src.error((), "a vehicle file must be a mapping of fields (name, kind, ...)")
+    kind_value = src.data.get("kind")
+    if kind_value is None:
+        raise src.error(("kind",), f"missing required field (one of: {', '.join(kinds())})")
+    if not isinstance(kind_value, str) or kind_value not in kinds():
+        shown_kind = kind_value if isinstance(kind_value, str) else repr(kind_value)
+        raise src.error(
+            ("kind",),
+            f"unknown kind '{shown_kind}'{suggest(str(kind_value), kinds())}"
+            f" (known: {', '.join(kinds())})",
+        )
+    module = kind_module(kind_value)
+    spec = Section(fields={**HEADER, **module.SCHEMA})
+    data: dict[str, Any] = check(spec, src)
+    return Vehicle(
+        path=path,
+        name=data["name"],
+        kind=data["kind"],
+        description=data["description"],
+        source=data["source"],
+        notes=data["notes"] or "",
+        units=data["units"],
+        data=data,
+        src=src,
+    )

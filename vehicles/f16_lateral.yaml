@@ -1,0 +1,56 @@
+# F-16 lateral-directional model with aileron/rudder servos and a yaw-rate washout filter.
+name: f16_lateral
+kind: state-space
+description: F-16 lateral model with actuators and yaw-rate washout, VT = 502 ft/s, Mach 0.45
+source: >-
+  B. L. Stevens and F. L. Lewis, Aircraft Control and Simulation (lateral regulator
+  example), as used in T. I. Fossen, lecture notes TTK4190, section 4.2. A, B and C copied
+  from the printed model; 57.2958 converts rad to deg in the washout and output rows.
+notes: >-
+  States in rad and rad/s (the seed prints units inconsistently); the servo states are the
+  actual surface deflections, the inputs their commands. The washout filter state x_w has
+  the yaw-rate washout dynamics x_w' = 57.2958 r - x_w; output r_w = 57.2958 r - x_w (deg/s).
+units:
+  length: ft
+  angle: rad
+  time: s
+condition:
+  speed (ft/s): 502.0
+  Mach: 0.45
+states:
+  - {name: beta, unit: rad, role: rigid-body, description: sideslip angle}
+  - {name: phi, unit: rad, role: rigid-body, description: roll angle}
+  - {name: p, unit: rad/s, role: rigid-body, description: roll rate}
+  - {name: r, unit: rad/s, role: rigid-body, description: yaw rate}
+  - {name: delta_a, unit: rad, role: actuator, description: aileron deflection (servo state)}
+  - {name: delta_r, unit: rad, role: actuator, description: rudder deflection (servo state)}
+  - {name: x_w, unit: deg/s, role: filter, description: yaw-rate washout filter state}
+inputs:
+  - {name: u_a, unit: rad, description: aileron servo command}
+  - {name: u_r, unit: rad, description: rudder servo command}
+outputs:
+  - {name: r_w, unit: deg/s, description: washed-out yaw rate}
+  - {name: p_deg, unit: deg/s, description: roll rate}
+  - {name: beta_deg, unit: deg, description: sideslip angle}
+  - {name: phi_deg, unit: deg, description: roll angle}
+A:
+  - [-0.3220,  0.0640,  0.0364, -0.9917,  0.0003,  0.0008,  0.0]
+  - [ 0.0,     0.0,     1.0,     0.0037,  0.0,     0.0,     0.0]
+  - [-30.6492, 0.0,    -3.6784,  0.6646, -0.7333,  0.1315,  0.0]
+  - [ 8.5396,  0.0,    -0.0254, -0.4764, -0.0319, -0.0620,  0.0]
+  - [ 0.0,     0.0,     0.0,     0.0,   -20.2,     0.0,     0.0]
+  - [ 0.0,     0.0,     0.0,     0.0,     0.0,   -20.2,     0.0]
+  - [ 0.0,     0.0,     0.0,    57.2958,  0.0,     0.0,    -1.0]
+B:
+  - [0.0, 0.0]
+  - [0.0, 0.0]
+  - [0.0, 0.0]
+  - [0.0, 0.0]
+  - [20.2, 0.0]
+  - [0.0, 20.2]
+  - [0.0, 0.0]
+C:
+  - [0.0, 0.0, 0.0, 57.2958, 0.0, 0.0, -1.0]
+  - [0.0, 0.0, 57.2958, 0.0, 0.0, 0.0, 0.0]
+  - [57.2958, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+  - [0.0, 57.2958, 0.0, 0.0, 0.0, 0.0, 0.0]
