@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fossen_cli.errors import InputError
 from fossen_cli.models import kind_module
 from fossen_cli.models.base import Model
 from fossen_cli.vehicles import Vehicle, load_vehicle
@@ -11,13 +12,26 @@ from fossen_cli.vehicles import Vehicle, load_vehicle
 __all__ = ["build_model", "load_model"]
 
 
-def build_model(vehicle: Vehicle) -> Model:
-    """Build the model of a checked vehicle file."""
-    model = kind_module(vehicle.kind).build(vehicle)
+def build_model(vehicle: Vehicle, **options) -> Model:
+    """Build the model of a checked vehicle file.
+
+    ``options`` (e.g. ``speed=7.0``) go to the kind's ``build``; a kind that does not take
+    an option refuses it with an InputError.
+    """
+    module = kind_module(vehicle.kind)
+    options = {k: v for k, v in options.items() if v is not None}
+    if options:
+        import inspect
+
+        accepted = inspect.signature(module.build).parameters
+        for key in options:
+            if key not in accepted:
+                raise InputError(f"{vehicle.file}: kind '{vehicle.kind}' does not take --{key}")
+    model = module.build(vehicle, **options)
     model.parameters.setdefault("vehicle", vehicle)
     return model
 
 
-def load_model(name: str | Path) -> Model:
+def load_model(name: str | Path, **options) -> Model:
     """Load, validate and build in one call (``name`` as for :func:`load_vehicle`)."""
-    return build_model(load_vehicle(name))
+    return build_model(load_vehicle(name), **options)

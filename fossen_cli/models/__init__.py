@@ -15,6 +15,7 @@ __all__ = ["KIND_MODULES", "kinds", "kind_module"]
 KIND_MODULES = {
     "aircraft-linear": "fossen_cli.models.aircraft_linear",
     "state-space": "fossen_cli.models.state_space",
+    "ship-abkowitz": "fossen_cli.models.abkowitz",
 }
 
 

@@ -1,0 +1,1 @@
+"""Maneuvers: scripted simulations of a model (zigzag, turning circle, steps, ...)."""
