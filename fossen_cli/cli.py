@@ -13,7 +13,7 @@ from typing import Annotated
 import typer
 
 from fossen_cli import __version__
-from fossen_cli.errors import FossenError
+from fossen_cli.errors import FossenError, VehicleFileError
 
 app = typer.Typer(
     name="fossen",
@@ -37,8 +37,8 @@ def _reports_errors(fn):
         try:
             return fn(*args, **kwargs)
         except FossenError as exc:
-            typer.echo(f"fossen: {exc}" if not str(exc).startswith(("/", ".")) else str(exc),
-                       err=True)
+            # a located error already starts with FILE:LINE; others get the tool's name
+            typer.echo(str(exc) if isinstance(exc, VehicleFileError) else f"fossen: {exc}", err=True)
             raise typer.Exit(exc.exit_code) from None
 
     return wrapper

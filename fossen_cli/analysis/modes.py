@@ -169,7 +169,7 @@ def _name_longitudinal(lon: list[_Raw], sub: LinearSubsystem) -> None:
     pitch = {id(m): _share(m, sub, _SHORT) for m in lon}
 
     def split(roots: list[_Raw], what: str) -> None:
-        unstable = any(r.lam.real > 0 for r in roots)
+        unstable = any(r.lam.real > 1e-9 for r in roots)  # a numerically zero root is neutral
         for r in roots:
             if what == "phugoid" and unstable:
                 r.name, r.note = "tuck", "phugoid split into real roots, one unstable"
