@@ -27,6 +27,14 @@ VehicleArg = Annotated[str, typer.Argument(
     help="vehicle file, or the name of a bundled vehicle (see `fossen vehicles`)")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print one JSON document on stdout")]
 OutOpt = Annotated[Path | None, typer.Option("--out", help="folder for CSV/PNG files")]
+SpeedOpt = Annotated[float | None, typer.Option(
+    "--speed", help="trim airspeed (m/s; aircraft-6dof; default: the file's operating_point)")]
+ClimbOpt = Annotated[float | None, typer.Option(
+    "--climb", help="flight-path angle (deg, + climbing; aircraft-6dof)")]
+TurnOpt = Annotated[float | None, typer.Option(
+    "--turn-radius", help="coordinated-turn radius (m, + right turn; aircraft-6dof)")]
+AltitudeOpt = Annotated[float | None, typer.Option(
+    "--altitude", help="altitude (m; aircraft-6dof)")]
 
 
 def _reports_errors(fn):
@@ -111,17 +119,92 @@ def show(vehicle: VehicleArg, as_json: JsonOpt = False) -> None:
 
 @app.command()
 @_reports_errors
-def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None) -> None:
-    """Modal analysis: per subsystem one row per mode (wn, zeta, periods, time constants)."""
+def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None,
+          speed: SpeedOpt = None, climb: ClimbOpt = None, turn_radius: TurnOpt = None,
+          altitude: AltitudeOpt = None) -> None:
+    """Modal analysis: per subsystem one row per mode (wn, zeta, periods, time constants).
+
+    Nonlinear vehicles are linearized first (aircraft-6dof: about the trim the options ask for).
+    """
+    from fossen_cli.analysis.linearize import model_for_modes
     from fossen_cli.analysis.modes import modes as run_modes
+    from fossen_cli.analysis.trim import trim_condition
     from fossen_cli.factory import load_model
     from fossen_cli.output.files import write_outputs
     from fossen_cli.output.modes import modes_csv, modes_json, modes_text, poles_png
+    from fossen_cli.output.trim import modes_trim_json, modes_trim_text
 
-    result = run_modes(load_model(vehicle))
+    model = load_model(vehicle)
+    linear, lin = model_for_modes(model, trim_condition(model, speed, climb, turn_radius, altitude))
+    result = run_modes(linear)
     if out is not None:
         write_outputs(out, {"modes.csv": modes_csv(result), "poles.png": poles_png(result)})
-    _emit(as_json, modes_json(result), modes_text(result) if not as_json else "")
+    doc = modes_trim_json(modes_json(result), lin) if as_json else None
+    _emit(as_json, doc, "" if as_json else modes_trim_text(modes_text(result), lin))
+
+
+@app.command("trim")
+@_reports_errors
+def trim_cmd(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = None,
+             turn_radius: TurnOpt = None, altitude: AltitudeOpt = None, as_json: JsonOpt = False,
+             out: OutOpt = None) -> None:
+    """Trim an aircraft-6dof vehicle: straight, climbing or coordinated-turn steady flight."""
+    from fossen_cli.analysis.trim import trim, trim_condition
+    from fossen_cli.factory import load_model
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.output.trim import trim_csv, trim_json, trim_text
+
+    model = load_model(vehicle)
+    result = trim(model, trim_condition(model, speed, climb, turn_radius, altitude))
+    if out is not None:
+        write_outputs(out, {"trim.csv": trim_csv(result)})
+    _emit(as_json, trim_json(result) if as_json else None, "" if as_json else trim_text(result))
+
+
+@app.command()
+@_reports_errors
+def linearize(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = None,
+              turn_radius: TurnOpt = None, altitude: AltitudeOpt = None, as_json: JsonOpt = False,
+              out: OutOpt = None) -> None:
+    """Numerical linearization at the trim (aircraft-6dof) or the set point (satellite)."""
+    from fossen_cli.analysis.linearize import linearize as run_linearize
+    from fossen_cli.analysis.trim import trim_condition
+    from fossen_cli.factory import load_model
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.output.trim import linearize_json, linearize_text, matrices_csv
+
+    model = load_model(vehicle)
+    lin = run_linearize(model, trim_condition(model, speed, climb, turn_radius, altitude))
+    if out is not None:
+        write_outputs(out, matrices_csv(lin))
+    _emit(as_json, linearize_json(lin) if as_json else None, "" if as_json else linearize_text(lin))
+
+
+@app.command()
+@_reports_errors
+def simulate(
+    vehicle: VehicleArg,
+    attitude: Annotated[tuple[float, float, float] | None, typer.Option(
+        "--attitude", help="initial roll pitch yaw (deg; default: the file's simulation section)")] = None,
+    rates: Annotated[tuple[float, float, float] | None, typer.Option(
+        "--rates", help="initial body rates x y z (deg/s)")] = None,
+    duration: Annotated[float | None, typer.Option("--duration", help="simulated time (s)")] = None,
+    free: Annotated[bool, typer.Option("--free", help="torque-free motion (controller off)")] = False,
+    as_json: JsonOpt = False,
+    out: OutOpt = None,
+) -> None:
+    """Satellite attitude run: PD regulation to the set point (or torque-free with --free)."""
+    from fossen_cli.factory import load_model
+    from fossen_cli.maneuvers.attitude import attitude_run
+    from fossen_cli.output.attitude import attitude_csv, attitude_json, attitude_png, attitude_text
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.units import rad
+
+    run = attitude_run(load_model(vehicle), None if attitude is None else [rad(a) for a in attitude],
+                       None if rates is None else [rad(r) for r in rates], duration, controlled=not free)
+    if out is not None:
+        write_outputs(out, {"attitude.csv": attitude_csv(run), "attitude.png": attitude_png(run)})
+    _emit(as_json, attitude_json(run) if as_json else None, "" if as_json else attitude_text(run))
 
 
 def main() -> None:

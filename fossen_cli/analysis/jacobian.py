@@ -1,9 +1,18 @@
 """Numerical Jacobians of a model's right-hand side: A = ∂f/∂x, B = ∂f/∂u.
 
-Central differences with a step scaled per variable: h_i = ε^(1/3) · max(|z_i|, s_i),
-where s_i is a typical size of the variable (1 by default, the caller may pass the
-magnitudes it knows, e.g. speed for velocities). The truncation error is O(h²) and the
-rounding error O(ε/h); ε^(1/3) balances the two (about 6e-6 relative).
+Two schemes, both central differences with a step scaled per variable,
+h_i = c · max(|z_i|, s_i), where s_i is a typical size of the variable (1 by default;
+the caller may pass the magnitudes it knows, e.g. the speed for velocities):
+
+- ``"central"``: one central difference, c = ε^(1/3) (≈ 6e-6). Truncation error O(h²)
+  and rounding error O(ε/h) balance at that step: about 1e-10 relative to |f|/|z|.
+- ``"richardson"``: two central differences D(h), D(h/2) combined as
+  (4 D(h/2) − D(h)) / 3, which cancels the h² term of the error. With the fourth-order
+  error O(h⁴) the balancing step is c = ε^(1/5) (≈ 7e-4) and the error is about
+  ε^(4/5) ≈ 3e-13 relative: what linearization about a trim uses when its derivatives
+  are compared with analytic ones to 1e-6 or better. Twice the function evaluations.
+
+Neither needs the model to be written in any special way (complex step would).
 """
 
 from __future__ import annotations
@@ -12,14 +21,33 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["jacobians", "linearize_at"]
+__all__ = ["jacobians", "linearize_at", "METHODS"]
 
-_EPS13 = np.finfo(float).eps ** (1.0 / 3.0)
+_EPS = np.finfo(float).eps
+_STEP = {"central": _EPS ** (1.0 / 3.0), "richardson": _EPS ** (1.0 / 5.0)}
+METHODS = tuple(_STEP)
 
 
-def _steps(z: np.ndarray, scale: Sequence[float] | None) -> np.ndarray:
+def _steps(z: np.ndarray, scale: Sequence[float] | None, method: str) -> np.ndarray:
     s = np.ones_like(z) if scale is None else np.asarray(scale, dtype=float)
-    return _EPS13 * np.maximum(np.abs(z), s)
+    return _STEP[method] * np.maximum(np.abs(z), s)
+
+
+def _column(fun, t, x0, u0, which: str, i: int, h: float, method: str) -> np.ndarray:
+    def diff(step: float) -> np.ndarray:
+        z = x0 if which == "x" else u0
+        step = (z[i] + step) - z[i]  # the step actually representable at z[i]
+        if which == "x":
+            e = np.zeros_like(x0)
+            e[i] = step
+            return (fun(t, x0 + e, u0) - fun(t, x0 - e, u0)) / (2 * step)
+        e = np.zeros_like(u0)
+        e[i] = step
+        return (fun(t, x0, u0 + e) - fun(t, x0, u0 - e)) / (2 * step)
+
+    if method == "central":
+        return diff(h)
+    return (4.0 * diff(h / 2) - diff(h)) / 3.0
 
 
 def jacobians(
@@ -29,6 +57,7 @@ def jacobians(
     t: float = 0.0,
     x_scale: Sequence[float] | None = None,
     u_scale: Sequence[float] | None = None,
+    method: str = "central",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Central-difference Jacobians of ``fun(t, x, u)`` at (x0, u0).
 
@@ -39,27 +68,27 @@ def jacobians(
     x0, u0 : array_like
         Point of linearization.
     x_scale, u_scale : sequence of float, optional
-        Typical magnitude of each variable; the step is ε^(1/3)·max(|z|, scale).
+        Typical magnitude of each variable; the step is c·max(|z|, scale).
+    method : {'central', 'richardson'}
+        Plain central differences, or Richardson-extrapolated ones (see module notes).
 
     Returns
     -------
     A, B : ndarray
         ``∂f/∂x`` (n×n) and ``∂f/∂u`` (n×m).
     """
+    if method not in _STEP:
+        raise ValueError(f"unknown method {method!r} (one of {', '.join(_STEP)})")
     x0 = np.asarray(x0, dtype=float)
     u0 = np.asarray(u0, dtype=float)
     n, m = x0.size, u0.size
     A = np.empty((n, n))
     B = np.empty((n, m))
-    hx, hu = _steps(x0, x_scale), _steps(u0, u_scale)
+    hx, hu = _steps(x0, x_scale, method), _steps(u0, u_scale, method)
     for i in range(n):
-        e = np.zeros(n)
-        e[i] = hx[i]
-        A[:, i] = (fun(t, x0 + e, u0) - fun(t, x0 - e, u0)) / (2 * hx[i])
+        A[:, i] = _column(fun, t, x0, u0, "x", i, hx[i], method)
     for j in range(m):
-        e = np.zeros(m)
-        e[j] = hu[j]
-        B[:, j] = (fun(t, x0, u0 + e) - fun(t, x0, u0 - e)) / (2 * hu[j])
+        B[:, j] = _column(fun, t, x0, u0, "u", j, hu[j], method)
     return A, B
 
 

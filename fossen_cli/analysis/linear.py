@@ -65,7 +65,11 @@ def linear_subsystems(model: Model, sys: control.StateSpace | None = None) -> li
 
 
 def coupling_norm(model: Model, sys: control.StateSpace | None = None) -> float:
-    """Largest absolute entry of A that couples two different subsystems (0 if decoupled)."""
+    """Largest absolute entry of A that couples two different subsystems (0 if decoupled).
+
+    States that belong to no subsystem (e.g. the position and heading of a 6-DOF model)
+    are left out: their entries are kinematics, not coupling between the blocks.
+    """
     sys = sys if sys is not None else linear_model(model)
     A = np.asarray(sys.A)
     names = model.state_names
@@ -73,5 +77,6 @@ def coupling_norm(model: Model, sys: control.StateSpace | None = None) -> float:
     for k, sub in enumerate(_subsystems(model)):
         for s in sub.states:
             group[names.index(s)] = k
-    mask = group[:, None] != group[None, :]
+    assigned = group >= 0
+    mask = (group[:, None] != group[None, :]) & assigned[:, None] & assigned[None, :]
     return float(np.max(np.abs(A[mask]))) if mask.any() else 0.0

@@ -23,6 +23,11 @@ The naming rule (one place, documented in the README)
    is the roll subsidence, the slowest remaining one is the spiral.
 6. Anything the rules do not place (a second lateral oscillation, extra real roots, a
    defective eigenvector matrix) is ``unidentified``: never guessed.
+7. Attitude of a spacecraft (quaternion vector part eps_x/y/z, body rates omega_x/y/z —
+   quantities distinct from an aircraft's p, q, r, whose axis names do not apply): a
+   rigid-body mode carried mostly (> 50 %) by them is ``attitude-x``, ``-y`` or ``-z``
+   after the body axis with the largest participation; a real root there is the
+   (overdamped) split of that axis's oscillation and says so in its note.
 """
 
 from __future__ import annotations
@@ -39,7 +44,8 @@ __all__ = ["Mode", "SubsystemModes", "ModesResult", "modes", "subsystem_modes", 
            "MODE_NAMES"]
 
 MODE_NAMES = ("phugoid", "short-period", "roll", "spiral", "dutch-roll", "actuator", "filter",
-              "integrator", "unidentified", "tuck", "third-oscillatory")
+              "integrator", "unidentified", "tuck", "third-oscillatory", "attitude-x", "attitude-y",
+              "attitude-z")
 
 _LON = {"u", "V", "alpha", "w", "q", "theta", "h"}
 _LAT = {"beta", "v", "p", "r", "phi", "psi"}
@@ -47,6 +53,8 @@ _PHUGOID = {"u", "V", "theta", "h"}
 _SHORT = {"alpha", "w", "q"}
 _DUTCH = {"beta", "v", "r"}
 _ROLL = {"p"}
+#: spacecraft attitude quantities -> body axis (rule 7)
+_ATTITUDE = {"eps_x": "x", "omega_x": "x", "eps_y": "y", "omega_y": "y", "eps_z": "z", "omega_z": "z"}
 
 _IMAG_TOL = 1e-9  # relative: |Im λ| below this × |λ| is a real root
 _COND_MAX = 1e10  # eigenvector matrix worse than this is (nearly) defective
@@ -223,6 +231,16 @@ def _name_lateral(lat: list[_Raw], sub: LinearSubsystem) -> None:
             m.name, m.note = "unidentified", "lateral root the naming rule does not place"
 
 
+def _attitude_shares(raw: _Raw, sub: LinearSubsystem) -> dict:
+    """Participation of each body axis's attitude states (rule 7)."""
+    out: dict[str, float] = {}
+    for s in sub.states:
+        if s.role == "rigid-body" and s.meaning in _ATTITUDE:
+            axis = _ATTITUDE[s.meaning]
+            out[axis] = out.get(axis, 0.0) + raw.share[s.name]
+    return out
+
+
 def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
     """Modes of one linear subsystem, named by the rule in this module's docstring."""
     raws, defective = _raw_modes(sub)
@@ -232,10 +250,16 @@ def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
         for s in sub.states:
             roles[s.role] = roles.get(s.role, 0.0) + m.share[s.name]
         role = max(roles, key=roles.get)
+        axes = _attitude_shares(m, sub)
         if defective:
             m.name, m.note = "unidentified", "eigenvectors (nearly) defective: not named"
         elif role != "rigid-body" and roles[role] > 0.5:
             m.name = role
+        elif sum(axes.values()) > 0.5:
+            axis = max(axes, key=axes.get)
+            m.name = f"attitude-{axis}"
+            if not m.oscillatory:
+                m.note = f"real root: the attitude-{axis} oscillation split (overdamped)"
         else:
             lon_share = _share(m, sub, _LON)
             lat_share = _share(m, sub, _LAT)

@@ -1,0 +1,434 @@
+"""Nonlinear 6-DOF rigid-body aircraft with coefficient-based aerodynamics.
+
+Equations of motion of seed section 2.3 in body axes (flat, non-rotating Earth, no wind),
+forces of sections 2.6–2.8:
+
+- position  [n, e, d]' = R(Θ) [u, v, w]                   (NED, zyx Euler angles)
+- attitude  [φ, θ, ψ]' = T(Θ) [p, q, r]
+- m ([u, v, w]' + ω × [u, v, w]) = f_aero + f_thrust + R(Θ)ᵀ [0, 0, m g]
+- J ω' + ω × J ω = m_aero + m_thrust                       (J with products of inertia)
+
+Aerodynamic coefficients are linear in α, β, p̂ = pb/2Va, q̂ = qc/2Va, r̂ = rb/2Va and
+the surface deflections (seed 2.8); lift may blend into flat-plate lift past stall and
+drag may follow a parabolic polar (Beard & McLain, see ``aerosonde.md``). Stability-axis
+lift and drag turn into body-axis force coefficients with CX = −CD cos α + CL sin α,
+CZ = −CD sin α − CL cos α. Thrust acts along body x at ``thrust_position``; it is either
+the motor/propeller law of Beard & McLain or the seed's propeller law T = Kt ρ n² D⁴.
+
+States: north, east, down, phi, theta, psi, u, v, w, p, q, r (m, rad, m/s, rad/s), then
+one servo state per control surface that has a time constant (its input becomes
+``<name>_cmd``). Inputs: delta_e, delta_a, delta_r (rad), delta_t (throttle 0–1).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from fossen_cli.atmosphere import isa_density
+from fossen_cli.models.actuators import Servo
+from fossen_cli.models.base import Model, Signal, Subsystem
+from fossen_cli.models.kinematics import euler_rates, rotation_zyx
+from fossen_cli.units import ANGLE, MASS, per_rad_factor, to_si
+from fossen_cli.vehicles import Vehicle
+from fossen_cli.vehicles.schema import Number, Section, String, Vector
+
+__all__ = ["KIND", "DESCRIPTION", "SCHEMA", "build", "Aircraft", "CONTROLS", "STATE_NAMES",
+           "LONGITUDINAL", "LATERAL"]
+
+KIND = "aircraft-6dof"
+DESCRIPTION = "nonlinear 6-DOF aircraft, coefficient aerodynamics and propeller thrust"
+
+#: the control inputs, in input order
+CONTROLS = ("delta_e", "delta_a", "delta_r", "delta_t")
+#: the 12 rigid-body states, in state order
+STATE_NAMES = ("north", "east", "down", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r")
+#: decoupled blocks (seed 2.5): rigid-body states and the controls that drive them
+LONGITUDINAL = (("u", "w", "q", "theta"), ("delta_e", "delta_t"))
+LATERAL = (("v", "p", "r", "phi"), ("delta_a", "delta_r"))
+
+# coefficient name -> (required, per-angle); per-angle ones convert with units.angle
+_COEFFICIENTS = {
+    "CL0": (True, False), "CL_alpha": (True, True), "CL_q": (False, True), "CL_delta_e": (False, True),
+    "CD0": (False, False), "CD_alpha": (False, True), "CD_q": (False, True), "CD_delta_e": (False, True),
+    "CD_p": (False, False),
+    "Cm0": (True, False), "Cm_alpha": (True, True), "Cm_q": (True, True), "Cm_delta_e": (True, True),
+    "CY0": (False, False), "CY_beta": (True, True), "CY_p": (False, True), "CY_r": (False, True),
+    "CY_delta_a": (False, True), "CY_delta_r": (False, True),
+    "Cl0": (False, False), "Cl_beta": (True, True), "Cl_p": (True, True), "Cl_r": (True, True),
+    "Cl_delta_a": (True, True), "Cl_delta_r": (False, True),
+    "Cn0": (False, False), "Cn_beta": (True, True), "Cn_p": (True, True), "Cn_r": (True, True),
+    "Cn_delta_a": (False, True), "Cn_delta_r": (True, True),
+}
+
+_CONTROL = Section(fields={
+    "limits": Vector(length=2, doc="[min, max]: angle unit for surfaces, 0..1 for throttle"),
+    "time_constant": Number(required=False, positive=True, doc="first-order servo time constant (s)"),
+    "rate_limit": Number(required=False, positive=True, doc="max |rate| (angle unit/s, throttle 1/s)"),
+})
+
+SCHEMA = {
+    "mass": Section(fields={
+        "m": Number(positive=True, doc="mass (mass unit)"),
+        "Jx": Number(positive=True, doc="roll moment of inertia (mass unit · length unit²)"),
+        "Jy": Number(positive=True, doc="pitch moment of inertia"),
+        "Jz": Number(positive=True, doc="yaw moment of inertia"),
+        "Jxz": Number(required=False, default=0.0, doc="product of inertia; J = [[Jx,0,-Jxz],[0,Jy,0],[-Jxz,0,Jz]]"),
+        "Jxy": Number(required=False, default=0.0, doc="product of inertia (usually 0 by symmetry)"),
+        "Jyz": Number(required=False, default=0.0, doc="product of inertia (usually 0 by symmetry)"),
+    }),
+    "geometry": Section(fields={
+        "S": Number(positive=True, doc="wing area (length unit²)"),
+        "b": Number(positive=True, doc="wing span (length unit)"),
+        "c": Number(positive=True, doc="mean aerodynamic chord (length unit)"),
+    }),
+    "environment": Section(fields={
+        "g": Number(positive=True, doc="gravity (length unit/s²)"),
+        "density": Number(required=False, positive=True,
+                          doc="air density (mass unit/length unit³); omit to use the ISA at the altitude"),
+    }),
+    "aerodynamics": Section(fields={
+        "lift": String(required=False, default="linear", choices=("linear", "stall-blend"),
+                       doc="CL linear in alpha, or blended into flat-plate lift past stall"),
+        "drag": String(required=False, default="linear", choices=("linear", "polar"),
+                       doc="CD linear in alpha (CD0, CD_alpha), or CD_p + CL(alpha)²/(π e AR)"),
+        "stall_M": Number(required=False, positive=True, doc="stall-blend transition rate (1/angle unit)"),
+        "stall_alpha0": Number(required=False, positive=True, doc="stall-blend cut-off angle (angle unit)"),
+        "oswald": Number(required=False, positive=True, doc="Oswald efficiency e of the polar"),
+        **{k: Number(required=req, default=0.0,
+                     doc="coefficient" + (" per angle unit" if per else "") + ("" if req else " (default 0)"))
+           for k, (req, per) in _COEFFICIENTS.items()},
+    }),
+    "propulsion": Section(fields={
+        "model": String(choices=("motor", "propeller"),
+                        doc="motor: T = ½ρ S_prop C_prop ((k_motor δt)² − Va²); propeller: T = Kt ρ n² D⁴"),
+        "S_prop": Number(required=False, positive=True, doc="propeller disc area (length unit²), motor"),
+        "C_prop": Number(required=False, positive=True, doc="propeller efficiency coefficient, motor"),
+        "k_motor": Number(required=False, positive=True, doc="motor constant (length unit/s), motor"),
+        "k_Tp": Number(required=False, default=0.0, nonnegative=True,
+                       doc="propeller torque constant, motor (torque −k_Tp (k_omega δt)²)"),
+        "k_omega": Number(required=False, default=0.0, nonnegative=True, doc="motor speed constant, motor"),
+        "Kt": Number(required=False, positive=True, doc="thrust coefficient, propeller"),
+        "D": Number(required=False, positive=True, doc="propeller diameter (length unit), propeller"),
+        "n_max": Number(required=False, positive=True,
+                        doc="propeller angular velocity at full throttle (as Kt is defined), propeller"),
+        "position": Vector(required=False, length=3, default=None,
+                           doc="thrust point relative to the CG in body axes (length unit); default CG"),
+    }),
+    "controls": Section(fields={name: _CONTROL for name in CONTROLS},
+                        doc="limits (and optional servo) of each control"),
+    "operating_point": Section(required=False, default=None, fields={
+        "speed": Number(positive=True, doc="default trim airspeed (length unit/s)"),
+        "altitude": Number(required=False, default=0.0, doc="default trim altitude (length unit)"),
+    }, doc="default trim condition when no --speed is given"),
+}
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """The physics of one aircraft in SI units and radians (built from a vehicle file).
+
+    ``coefficients`` are per radian; ``limits`` maps each control to (min, max) in rad
+    (throttle 0–1); ``servos`` maps the controls that have servo dynamics to them.
+    """
+
+    name: str
+    m: float
+    J: np.ndarray
+    S: float
+    b: float
+    c: float
+    g: float
+    density: float | None
+    coefficients: dict
+    lift: str
+    drag: str
+    stall_M: float
+    stall_alpha0: float
+    oswald: float
+    propulsion: dict
+    thrust_position: np.ndarray
+    limits: dict
+    servos: dict
+
+    @property
+    def J_inv(self) -> np.ndarray:
+        return self._J_inv
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_J_inv", np.linalg.inv(self.J))
+
+    @property
+    def weight(self) -> float:
+        return self.m * self.g
+
+    @property
+    def aspect_ratio(self) -> float:
+        return self.b ** 2 / self.S
+
+    def rho(self, altitude: float) -> float:
+        """Air density at ``altitude`` (m): the file's value, else the ISA."""
+        return self.density if self.density is not None else isa_density(altitude)
+
+    def lift_drag_alpha(self, alpha: float) -> tuple[float, float]:
+        """The α-only parts CL(α), CD(α) of lift and drag (before q̂ and δe terms)."""
+        k = self.coefficients
+        linear_lift = k["CL0"] + k["CL_alpha"] * alpha
+        if self.lift == "stall-blend":
+            # σ = 1 − (1 − s1)(1 − s2) with logistic s1, s2: the book's blending function,
+            # written so that no exponential overflows
+            M, a0 = self.stall_M, self.stall_alpha0
+            s1 = _logistic(M * (alpha - a0))
+            s2 = _logistic(-M * (alpha + a0))
+            sigma = 1.0 - (1.0 - s1) * (1.0 - s2)
+            plate = 2.0 * math.copysign(1.0, alpha) * math.sin(alpha) ** 2 * math.cos(alpha)
+            CL = (1.0 - sigma) * linear_lift + sigma * plate
+        else:
+            CL = linear_lift
+        if self.drag == "polar":
+            CD = k["CD_p"] + linear_lift ** 2 / (math.pi * self.oswald * self.aspect_ratio)
+        else:
+            CD = k["CD0"] + k["CD_alpha"] * alpha
+        return CL, CD
+
+    def thrust(self, rho: float, Va: float, delta_t: float) -> tuple[float, float]:
+        """(thrust along body x (N), propeller torque about body x (N m))."""
+        prop = self.propulsion
+        if prop["model"] == "motor":
+            T = 0.5 * rho * prop["S_prop"] * prop["C_prop"] * ((prop["k_motor"] * delta_t) ** 2 - Va ** 2)
+            Q = -prop["k_Tp"] * (prop["k_omega"] * delta_t) ** 2
+            return T, Q
+        n = prop["n_max"] * delta_t
+        return prop["Kt"] * rho * n ** 2 * prop["D"] ** 4, 0.0
+
+    def air_data(self, x: np.ndarray) -> tuple[float, float, float]:
+        """(Va, α, β) of a state vector (no wind: air-relative = body velocity)."""
+        u, v, w = x[6], x[7], x[8]
+        Va = math.sqrt(u * u + v * v + w * w)
+        if Va == 0.0:
+            return 0.0, 0.0, 0.0
+        return Va, math.atan2(w, u), math.asin(v / Va)
+
+    def loads(self, x: np.ndarray, delta: dict) -> dict:
+        """Forces and moments at state ``x`` with control values ``delta`` (name → value).
+
+        Returns a dict with the air data (Va, alpha, beta, rho, qbar), stability-axis
+        lift, drag and side force, thrust, and body-axis totals without gravity
+        (fx, fy, fz in N; l, m, n in N m).
+        """
+        k = self.coefficients
+        p, q, r = x[9], x[10], x[11]
+        Va, alpha, beta = self.air_data(x)
+        rho = self.rho(-x[2])
+        qbar = 0.5 * rho * Va * Va
+        de, da, dr, dt = (delta[n] for n in CONTROLS)
+        if Va > 0.0:
+            ph, qh, rh = p * self.b / (2 * Va), q * self.c / (2 * Va), r * self.b / (2 * Va)
+        else:
+            ph = qh = rh = 0.0
+        CL_a, CD_a = self.lift_drag_alpha(alpha)
+        CL = CL_a + k["CL_q"] * qh + k["CL_delta_e"] * de
+        CD = CD_a + k["CD_q"] * qh + k["CD_delta_e"] * de
+        CY = (k["CY0"] + k["CY_beta"] * beta + k["CY_p"] * ph + k["CY_r"] * rh
+              + k["CY_delta_a"] * da + k["CY_delta_r"] * dr)
+        Cl = (k["Cl0"] + k["Cl_beta"] * beta + k["Cl_p"] * ph + k["Cl_r"] * rh
+              + k["Cl_delta_a"] * da + k["Cl_delta_r"] * dr)
+        Cm = k["Cm0"] + k["Cm_alpha"] * alpha + k["Cm_q"] * qh + k["Cm_delta_e"] * de
+        Cn = (k["Cn0"] + k["Cn_beta"] * beta + k["Cn_p"] * ph + k["Cn_r"] * rh
+              + k["Cn_delta_a"] * da + k["Cn_delta_r"] * dr)
+        ca, sa = math.cos(alpha), math.sin(alpha)
+        T, Q = self.thrust(rho, Va, dt)
+        # thrust [T, 0, 0] at r = (rx, ry, rz): moment r × f = (0, rz T, −ry T)
+        _, ry, rz = self.thrust_position
+        qS = qbar * self.S
+        return {
+            "Va": Va, "alpha": alpha, "beta": beta, "rho": rho, "qbar": qbar,
+            "lift": qS * CL, "drag": qS * CD, "side": qS * CY, "thrust": T,
+            "fx": qS * (-CD * ca + CL * sa) + T,
+            "fy": qS * CY,
+            "fz": qS * (-CD * sa - CL * ca),
+            "l": qS * self.b * Cl + Q,
+            "m": qS * self.c * Cm + rz * T,
+            "n": qS * self.b * Cn - ry * T,
+        }
+
+    def rigid_body_rates(self, x: np.ndarray, delta: dict) -> np.ndarray:
+        """Derivatives of the 12 rigid-body states."""
+        phi, theta, psi = x[3], x[4], x[5]
+        u, v, w = x[6], x[7], x[8]
+        p, q, r = x[9], x[10], x[11]
+        f = self.loads(x, delta)
+        g, m = self.g, self.m
+        cth = math.cos(theta)
+        # m (v' + ω × v) = f + m g (gravity in body axes); written out: np.cross is slow
+        u_dot = r * v - q * w + f["fx"] / m - g * math.sin(theta)
+        v_dot = p * w - r * u + f["fy"] / m + g * cth * math.sin(phi)
+        w_dot = q * u - p * v + f["fz"] / m + g * cth * math.cos(phi)
+        J = self.J
+        hx = J[0, 0] * p + J[0, 1] * q + J[0, 2] * r
+        hy = J[1, 0] * p + J[1, 1] * q + J[1, 2] * r
+        hz = J[2, 0] * p + J[2, 1] * q + J[2, 2] * r
+        # J ω' = m − ω × (J ω)
+        rhs = np.array([f["l"] - (q * hz - r * hy), f["m"] - (r * hx - p * hz),
+                        f["n"] - (p * hy - q * hx)])
+        omega_dot = self.J_inv @ rhs
+        pos_dot = rotation_zyx(phi, theta, psi) @ x[6:9]
+        att_dot = euler_rates(phi, theta, p, q, r)
+        return np.array([pos_dot[0], pos_dot[1], pos_dot[2], att_dot[0], att_dot[1], att_dot[2],
+                         u_dot, v_dot, w_dot, omega_dot[0], omega_dot[1], omega_dot[2]])
+
+
+def _logistic(z: float) -> float:
+    if z >= 0:
+        return 1.0 / (1.0 + math.exp(-z))
+    ez = math.exp(z)
+    return ez / (1.0 + ez)
+
+
+def _require(vehicle: Vehicle, section: str, data: dict, names: tuple[str, ...], why: str) -> None:
+    for name in names:
+        if data.get(name) is None:
+            raise vehicle.error((section,), f"{why} needs '{name}'")
+
+
+def _aircraft(vehicle: Vehicle) -> Aircraft:
+    d = vehicle.data
+    units = vehicle.units
+    L = to_si(1.0, "length", units["length"])
+    M = MASS[units["mass"]]
+    k_ang = ANGLE[units["angle"]]
+    mass = d["mass"]
+    J = np.array([[mass["Jx"], -mass["Jxy"], -mass["Jxz"]],
+                  [-mass["Jxy"], mass["Jy"], -mass["Jyz"]],
+                  [-mass["Jxz"], -mass["Jyz"], mass["Jz"]]]) * M * L * L
+    if np.any(np.linalg.eigvalsh(J) <= 0):
+        raise vehicle.error(("mass",), "inertia tensor is not positive definite")
+
+    aero = d["aerodynamics"]
+    coefficients = {}
+    for name, (_, per_angle) in _COEFFICIENTS.items():
+        factor = per_rad_factor(units["angle"], False, True) if per_angle else 1.0
+        coefficients[name] = aero[name] * factor
+    if aero["lift"] == "stall-blend":
+        _require(vehicle, "aerodynamics", aero, ("stall_M", "stall_alpha0"), "lift: stall-blend")
+    if aero["drag"] == "polar":
+        _require(vehicle, "aerodynamics", aero, ("oswald",), "drag: polar")
+    stall_M = (aero["stall_M"] or 0.0) / k_ang
+    stall_alpha0 = (aero["stall_alpha0"] or 0.0) * k_ang
+
+    prop = dict(d["propulsion"])
+    if prop["model"] == "motor":
+        _require(vehicle, "propulsion", prop, ("S_prop", "C_prop", "k_motor"), "model: motor")
+        prop["S_prop"] *= L * L
+        prop["k_motor"] *= L
+    else:
+        _require(vehicle, "propulsion", prop, ("Kt", "D", "n_max"), "model: propeller")
+        prop["D"] *= L
+    position = np.zeros(3) if prop.get("position") is None else np.asarray(prop["position"]) * L
+
+    limits, servos = {}, {}
+    for name in CONTROLS:
+        ctl = d["controls"][name]
+        scale = 1.0 if name == "delta_t" else k_ang
+        lo, hi = (float(v) * scale for v in ctl["limits"])
+        if not lo < hi:
+            raise vehicle.error(("controls", name, "limits"), "must be [min, max] with min < max")
+        if name == "delta_t" and (lo < 0.0 or hi > 1.0):
+            raise vehicle.error(("controls", name, "limits"), "throttle limits must lie within [0, 1]")
+        limits[name] = (lo, hi)
+        if ctl.get("time_constant") is not None:
+            rate = ctl.get("rate_limit")
+            servos[name] = Servo(ctl["time_constant"], None, None if rate is None else rate * scale)
+
+    env = d["environment"]
+    density = None if env.get("density") is None else env["density"] * M / L ** 3
+    return Aircraft(
+        name=vehicle.name, m=mass["m"] * M, J=J,
+        S=d["geometry"]["S"] * L * L, b=d["geometry"]["b"] * L, c=d["geometry"]["c"] * L,
+        g=env["g"] * L, density=density, coefficients=coefficients,
+        lift=aero["lift"], drag=aero["drag"], stall_M=stall_M, stall_alpha0=stall_alpha0,
+        oswald=aero["oswald"] or 0.0, propulsion=prop, thrust_position=position,
+        limits=limits, servos=servos,
+    )
+
+
+def _rhs(ac: Aircraft, input_names: tuple[str, ...]) -> Callable:
+    servo_names = tuple(n for n in CONTROLS if n in ac.servos)
+    servo_index = {n: 12 + i for i, n in enumerate(servo_names)}
+    input_index = {n: i for i, n in enumerate(input_names)}
+
+    def rhs(t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        delta = {}
+        for name in CONTROLS:
+            delta[name] = x[servo_index[name]] if name in servo_index else u[input_index[name]]
+        rigid = ac.rigid_body_rates(x, delta)
+        if not servo_names:
+            return rigid
+        servo_rates = [ac.servos[n].rate(u[input_index[n + "_cmd"]], x[servo_index[n]])
+                       for n in servo_names]
+        return np.concatenate([rigid, servo_rates])
+
+    return rhs
+
+
+def build(vehicle: Vehicle) -> Model:
+    """Build the nonlinear 6-DOF model of a checked ``aircraft-6dof`` vehicle."""
+    ac = _aircraft(vehicle)
+    desc = {"delta_e": "elevator", "delta_a": "aileron", "delta_r": "rudder", "delta_t": "throttle"}
+
+    def unit(name: str) -> str:
+        return "1" if name == "delta_t" else "rad"
+
+    states = [
+        Signal("north", "m", role="integrator", description="north position"),
+        Signal("east", "m", role="integrator", description="east position"),
+        Signal("down", "m", role="integrator", description="down position (altitude = -down)"),
+        Signal("phi", "rad", description="roll angle"),
+        Signal("theta", "rad", description="pitch angle"),
+        Signal("psi", "rad", role="integrator", description="heading (yaw angle)"),
+        Signal("u", "m/s", description="body x velocity"),
+        Signal("v", "m/s", description="body y velocity"),
+        Signal("w", "m/s", description="body z velocity"),
+        Signal("p", "rad/s", description="roll rate"),
+        Signal("q", "rad/s", description="pitch rate"),
+        Signal("r", "rad/s", description="yaw rate"),
+    ]
+    inputs = []
+    for name in CONTROLS:
+        lim = ac.limits[name]
+        if name in ac.servos:
+            servo = ac.servos[name]
+            states.append(Signal(name, unit(name), role="actuator", limits=lim,
+                                 rate_limit=servo.max_rate,
+                                 description=f"{desc[name]} (servo state), {servo.describe()}"))
+            inputs.append(Signal(f"{name}_cmd", unit(name), role="command", limits=lim,
+                                 description=f"{desc[name]} command"))
+        else:
+            inputs.append(Signal(name, unit(name), role="control", limits=lim, description=desc[name]))
+    input_names = tuple(s.name for s in inputs)
+
+    def block(rigid: tuple[str, ...], controls: tuple[str, ...], name: str) -> Subsystem:
+        servo_states = tuple(c for c in controls if c in ac.servos)
+        ins = tuple(f"{c}_cmd" if c in ac.servos else c for c in controls)
+        return Subsystem(name, rigid + servo_states, ins)
+
+    op = vehicle.data.get("operating_point")
+    L = to_si(1.0, "length", vehicle.units["length"])
+    default_condition = None if op is None else {"speed": op["speed"] * L, "altitude": op["altitude"] * L}
+    condition = {
+        "mass (kg)": ac.m, "weight (N)": ac.weight, "g (m/s^2)": ac.g,
+        "density (kg/m^3)": ac.density if ac.density is not None else "ISA at altitude",
+        "lift model": ac.lift, "drag model": ac.drag, "propulsion": ac.propulsion["model"],
+    }
+    if default_condition is not None:
+        condition["default trim speed (m/s)"] = default_condition["speed"]
+    return Model(
+        name=vehicle.name, kind=KIND, states=tuple(states), inputs=tuple(inputs),
+        outputs=tuple(states), rhs=_rhs(ac, input_names),
+        subsystems=(block(*LONGITUDINAL, "longitudinal"), block(*LATERAL, "lateral")),
+        condition=condition,
+        parameters={"aircraft": ac, "operating_point": default_condition},
+    )

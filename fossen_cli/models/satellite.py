@@ -1,0 +1,170 @@
+"""Rigid satellite attitude: unit quaternion kinematics and Euler's second axiom.
+
+Seed chapter 3: I ω' − S(Iω) ω = τ (equivalently I ω' + ω × Iω = τ) with the
+inertia tensor I about the CG and body rates ω = [p, q, r]; the attitude is the unit
+quaternion q = [η, ε1, ε2, ε3] with q' = ½ q ⊗ [0, ω]. The actuators deliver at most
+the file's torque limit per body axis (the commanded torque is clipped to it).
+
+The optional controller is the quaternion PD law of seed 3.3 (Wen & Kreutz-Delgado
+1991): τ = −Kd ω − kp ε̃, where ε̃ is the vector part of the error quaternion
+q̃ = q_d* ⊗ q between the set point q_d and the attitude. With
+V = ½ ωᵀIω + kp((η̃ − 1)² + ε̃ᵀε̃) one gets V' = −ωᵀ Kd ω (before saturation).
+
+States: eta, eps_x, eps_y, eps_z (quaternion), omega_x, omega_y, omega_z (rad/s).
+Inputs: tau_x, tau_y, tau_z (N m, commanded).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fossen_cli.models.base import Model, Signal, Subsystem
+from fossen_cli.models.kinematics import quat_conjugate, quat_from_euler, quat_multiply, quat_rates
+from fossen_cli.units import ANGLE, MASS, per_rad_factor, to_si
+from fossen_cli.vehicles import Vehicle
+from fossen_cli.vehicles.schema import Number, Section, Vector
+
+__all__ = ["KIND", "DESCRIPTION", "SCHEMA", "build", "Satellite", "QuaternionPD", "STATE_NAMES",
+           "INPUT_NAMES"]
+
+KIND = "satellite"
+DESCRIPTION = "rigid satellite attitude (unit quaternion), optional quaternion PD controller"
+
+STATE_NAMES = ("eta", "eps_x", "eps_y", "eps_z", "omega_x", "omega_y", "omega_z")
+INPUT_NAMES = ("tau_x", "tau_y", "tau_z")
+
+SCHEMA = {
+    "inertia": Section(fields={
+        "Ix": Number(positive=True, doc="moment of inertia about body x (mass unit · length unit²)"),
+        "Iy": Number(positive=True, doc="moment of inertia about body y"),
+        "Iz": Number(positive=True, doc="moment of inertia about body z"),
+        "Ixy": Number(required=False, default=0.0, doc="product of inertia (I = [[Ix,-Ixy,-Ixz],...])"),
+        "Ixz": Number(required=False, default=0.0, doc="product of inertia"),
+        "Iyz": Number(required=False, default=0.0, doc="product of inertia"),
+    }, doc="inertia tensor about the centre of gravity"),
+    "actuators": Section(fields={
+        "torque_limits": Vector(length=3, doc="largest |torque| per body axis x, y, z (N m)"),
+    }),
+    "controller": Section(required=False, default=None, fields={
+        "kp": Number(positive=True, doc="attitude gain on the error quaternion's vector part (N m)"),
+        "kd": Vector(length=3, doc="rate gains Kd = diag(kd) (N m s per angle unit)"),
+        "set_point": Vector(required=False, length=3, default=None,
+                            doc="desired roll, pitch, yaw (angle unit); default 0, 0, 0"),
+    }, doc="quaternion PD controller tau = -Kd omega - kp eps~ (seed 3.3)"),
+    "simulation": Section(required=False, default=None, fields={
+        "initial_attitude": Vector(required=False, length=3, default=None,
+                                   doc="roll, pitch, yaw at t = 0 (angle unit)"),
+        "initial_rates": Vector(required=False, length=3, default=None,
+                                doc="omega at t = 0 (angle unit/s)"),
+        "duration": Number(required=False, positive=True, doc="simulated time (s)"),
+    }, doc="defaults of `fossen simulate`"),
+}
+
+
+@dataclass(frozen=True)
+class Satellite:
+    """Inertia (kg m²) and torque limits (N m) of a rigid satellite."""
+
+    name: str
+    inertia: np.ndarray
+    torque_limits: np.ndarray
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_inertia_inv", np.linalg.inv(self.inertia))
+
+    def applied_torque(self, command: np.ndarray) -> np.ndarray:
+        """The torque the actuators deliver: the command clipped to the limits per axis."""
+        return np.clip(command, -self.torque_limits, self.torque_limits)
+
+    def omega_dot(self, w: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """Euler's second axiom: ω' = I⁻¹ (τ − ω × I ω)."""
+        h = self.inertia @ w
+        gyro = np.array([w[1] * h[2] - w[2] * h[1], w[2] * h[0] - w[0] * h[2],
+                         w[0] * h[1] - w[1] * h[0]])
+        return self._inertia_inv @ (tau - gyro)
+
+    def kinetic_energy(self, w: np.ndarray) -> np.ndarray:
+        """½ ωᵀ I ω for ω (3,) or (3, k)."""
+        w = np.asarray(w, dtype=float)
+        return 0.5 * np.sum(w * (self.inertia @ w), axis=0)
+
+
+@dataclass(frozen=True)
+class QuaternionPD:
+    """τ = −Kd ω − kp ε̃ with q̃ = q_d* ⊗ q (seed 3.3). ``kd`` per axis in N m s/rad."""
+
+    kp: float
+    kd: np.ndarray
+    set_point: np.ndarray  # q_d
+
+    def error(self, q: np.ndarray) -> np.ndarray:
+        """Error quaternion q̃ = q_d* ⊗ q."""
+        return quat_multiply(quat_conjugate(self.set_point), q)
+
+    def command(self, q: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """Commanded torque (before the actuator limits)."""
+        return -self.kd * w - self.kp * self.error(q)[1:]
+
+
+def build(vehicle: Vehicle) -> Model:
+    """Build the attitude model of a checked ``satellite`` vehicle."""
+    d = vehicle.data
+    units = vehicle.units
+    k_ang = ANGLE[units["angle"]]
+    scale = MASS[units["mass"]] * to_si(1.0, "length", units["length"]) ** 2
+    i = d["inertia"]
+    inertia = np.array([[i["Ix"], -i["Ixy"], -i["Ixz"]],
+                        [-i["Ixy"], i["Iy"], -i["Iyz"]],
+                        [-i["Ixz"], -i["Iyz"], i["Iz"]]]) * scale
+    if np.any(np.linalg.eigvalsh(inertia) <= 0):
+        raise vehicle.error(("inertia",), "inertia tensor is not positive definite")
+    limits = np.asarray(d["actuators"]["torque_limits"], dtype=float)
+    if np.any(limits <= 0):
+        raise vehicle.error(("actuators", "torque_limits"), "torque limits must be positive")
+    sat = Satellite(vehicle.name, inertia, limits)
+
+    controller = None
+    c = d.get("controller")
+    if c is not None:
+        kd = np.asarray(c["kd"], dtype=float) * per_rad_factor(units["angle"], False, True)
+        if np.any(kd <= 0):
+            raise vehicle.error(("controller", "kd"), "rate gains must be positive (Kd > 0)")
+        sp = np.zeros(3) if c.get("set_point") is None else np.asarray(c["set_point"]) * k_ang
+        controller = QuaternionPD(c["kp"], kd, quat_from_euler(*sp))
+
+    sim = d.get("simulation") or {}
+    defaults = {
+        "initial_attitude": None if sim.get("initial_attitude") is None
+        else np.asarray(sim["initial_attitude"]) * k_ang,
+        "initial_rates": None if sim.get("initial_rates") is None
+        else np.asarray(sim["initial_rates"]) * k_ang,
+        "duration": sim.get("duration"),
+    }
+
+    def rhs(t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        q, w = x[:4], x[4:7]
+        return np.concatenate([quat_rates(q, w), sat.omega_dot(w, sat.applied_torque(u))])
+
+    axis = ("x", "y", "z")
+    states = (
+        Signal("eta", "1", quantity="eta", description="quaternion scalar part"),
+        *(Signal(f"eps_{a}", "1", description=f"quaternion vector part, {a}") for a in axis),
+        *(Signal(f"omega_{a}", "rad/s", description=f"body angular rate about {a}") for a in axis),
+    )
+    inputs = tuple(Signal(f"tau_{a}", "N m", role="torque", limits=(-lim, lim),
+                          description=f"control torque about body {a}")
+                   for a, lim in zip(axis, limits))
+    x0 = np.array([1.0, 0, 0, 0, 0, 0, 0])
+    condition = {"Ix, Iy, Iz (kg m^2)": ", ".join(f"{v:g}" for v in np.diag(inertia)),
+                 "torque limits (N m)": ", ".join(f"{v:g}" for v in limits)}
+    if controller is not None:
+        condition["controller"] = (f"quaternion PD, kp = {controller.kp:g} N m, "
+                                   f"Kd = diag({', '.join(f'{v:g}' for v in controller.kd)}) N m s/rad")
+    return Model(
+        name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
+        x0=x0, subsystems=(Subsystem("attitude", STATE_NAMES, INPUT_NAMES),),
+        condition=condition,
+        parameters={"satellite": sat, "controller": controller, "simulation": defaults},
+    )
