@@ -67,13 +67,15 @@ class Reference:
             return k["CD0"] + k["CD_alpha"] * a, k["CD_alpha"]
         lin = k["CL0"] + k["CL_alpha"] * a
         e = k["oswald"]
-        return k["CD_p"] + lin ** 2 / (math.pi * e * self.AR), 2 * lin * k["CL_alpha"] / (math.pi * e * self.AR)
+        piAe = math.pi * e * self.AR
+        return k["CD_p"] + lin ** 2 / piAe, 2 * lin * k["CL_alpha"] / piAe
 
     def thrust(self, Va, dt):
         p = self.prop
         if p["model"] == "motor":
-            T = 0.5 * self.rho * p["S_prop"] * p["C_prop"] * ((p["k_motor"] * dt) ** 2 - Va ** 2)
-            return T, -self.rho * p["S_prop"] * p["C_prop"] * Va, self.rho * p["S_prop"] * p["C_prop"] * p["k_motor"] ** 2 * dt
+            c = self.rho * p["S_prop"] * p["C_prop"]
+            T = 0.5 * c * ((p["k_motor"] * dt) ** 2 - Va ** 2)
+            return T, -c * Va, c * p["k_motor"] ** 2 * dt
         n = p["n_max"] * dt
         T = p["Kt"] * self.rho * n ** 2 * p["D"] ** 4
         return T, 0.0, 2 * p["Kt"] * self.rho * n * p["n_max"] * p["D"] ** 4

@@ -29,7 +29,8 @@ from fossen_cli.models.aircraft_6dof import CONTROLS, KIND, Aircraft
 from fossen_cli.models.base import Model
 from fossen_cli.units import deg, rad
 
-__all__ = ["TrimCondition", "TrimResult", "trim", "default_condition", "trim_condition", "TRIM_TOL", "EQUATIONS"]
+__all__ = ["TrimCondition", "TrimResult", "trim", "default_condition", "trim_condition", "TRIM_TOL",
+           "EQUATIONS"]
 
 #: largest residual of any trim equation (SI units) for a point to be a trim
 TRIM_TOL = 1e-9
@@ -333,8 +334,10 @@ def trim(model: Model, condition: TrimCondition | None = None) -> TrimResult:
                      if min(z[4 + k] - lo[4 + k], hi[4 + k] - z[4 + k]) <= 1e-9 * span[4 + k])
     worst = int(np.argmax(np.abs(res)))
     if not np.all(np.isfinite(res)) or np.max(np.abs(res)) > TRIM_TOL:
-        limited = [f"{c} at its {'upper' if hi[4 + CONTROLS.index(c)] - z[4 + CONTROLS.index(c)] < z[4 + CONTROLS.index(c)] - lo[4 + CONTROLS.index(c)] else 'lower'} limit"
-                   for c in at_limit]
+        limited = []
+        for c in at_limit:
+            k = 4 + CONTROLS.index(c)
+            limited.append(f"{c} at its {'upper' if hi[k] - z[k] < z[k] - lo[k] else 'lower'} limit")
         angles = [n for k, n in enumerate(_UNKNOWNS[:4]) if abs(z[k]) >= _ANGLE_BOUND - 1e-9]
         limited += [f"{n} at the search bound ±{deg(_ANGLE_BOUND):.1f} deg" for n in angles]
         lift_hint = _lift_hint(ac, condition, z)

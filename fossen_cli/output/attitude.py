@@ -50,8 +50,8 @@ def attitude_text(run: AttitudeRun) -> str:
              f"from ({e0}) deg, {run.duration:g} s (DOP853, rtol {run.rtol:g}, atol {run.atol:g})"]
     if run.controlled:
         settle = doc["settling_time_s"]
-        lines.append(f"  attitude error {doc['initial_error_deg']:.4g} deg -> {doc['final_error_deg']:.3g} deg; "
-                     f"below {SETTLE_DEG:g} deg from t = "
+        lines.append(f"  attitude error {doc['initial_error_deg']:.4g} deg -> "
+                     f"{doc['final_error_deg']:.3g} deg; below {SETTLE_DEG:g} deg from t = "
                      + (f"{settle:.2f} s" if settle is not None else "never (within the run)"))
         lines.append("  max |torque| " + ", ".join(f"{k} {v:.4g}" for k, v in doc["max_torque_Nm"].items())
                      + f" N m; actuators saturated for {doc['saturated_time_s']:.2f} s")
