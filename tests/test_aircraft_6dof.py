@@ -424,6 +424,10 @@ def test_written_linear_vehicle_zw_matches_textbook_formula_at_zero_alpha(write_
     t = lin.trim
     assert abs(t.alpha) < 1e-9 and abs(t.controls["delta_e"]) < 1e-9
     assert t.loads["rho"] == pytest.approx(rho, rel=1e-6)
+    # the seed's propeller law balances the drag: Kt ρ (n_max δt)² D⁴ = q̄ S CD0 at α = 0
+    # (α is zero to ~1e-10 only: this test's ISA density rounds the exponent, hence 1e-7)
+    dt = math.sqrt(0.5 * rho * Va ** 2 * S * 0.035 / (0.12 * rho * 0.5 ** 4)) / 200.0
+    assert t.controls["delta_t"] == pytest.approx(dt, rel=1e-7)
     Zw = lin.A[lin.state_names.index("w"), lin.state_names.index("w")]
     assert Zw == pytest.approx(-0.5 * rho * Va * S * (0.035 + 5.0) / m, rel=1e-6)
     # the elevator servo is a state of the longitudinal block, named as an actuator mode

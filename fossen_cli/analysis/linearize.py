@@ -30,7 +30,7 @@ from fossen_cli.analysis.trim import TrimCondition, TrimResult, trim
 from fossen_cli.errors import InputError, NumericalError
 from fossen_cli.models import aircraft_6dof, satellite
 from fossen_cli.models.base import Model, Signal, Subsystem
-from fossen_cli.models.kinematics import quat_multiply
+from fossen_cli.models.kinematics import euler_from_quat, quat_multiply
 
 __all__ = ["Linearization", "linearize", "model_for_modes", "JACOBIAN_METHOD"]
 
@@ -139,8 +139,6 @@ def _satellite(model: Model) -> Linearization:
     names = tuple(s.name for s in states)
     lin = _wrap(model, A, B, states, inputs, (Subsystem("attitude", names, tuple(i.name for i in inputs)),),
                 {"closed loop": "quaternion PD at its set point"})
-    from fossen_cli.models.kinematics import euler_from_quat
-
     sp = euler_from_quat(qd)
     return _result(model, lin, JACOBIAN_METHOD,
                    set_point={"roll": float(sp[0]), "pitch": float(sp[1]), "yaw": float(sp[2])})

@@ -261,8 +261,25 @@ class _Problem:
                       0.5 * (lo[7] + hi[7])])
         return np.clip(z, lo + 1e-9 * (hi - lo), hi - 1e-9 * (hi - lo))
 
+    def starts(self):
+        """The guess, then restarts at α = 0, 0.15 and 0.3 rad (generator: only made if needed)."""
+        z = self.guess()
+        yield z
+        for alpha in (0.0, 0.15, 0.3):
+            yield _restart(self, z, alpha)
 
-def _lift_hint(ac: Aircraft, cond: TrimCondition, z: np.ndarray) -> str:
+
+def _restart(problem: _Problem, z: np.ndarray, alpha: float) -> np.ndarray:
+    k = problem.ac.coefficients
+    z = z.copy()
+    z[0], z[2] = alpha, alpha + problem.cond.climb
+    if k["Cm_delta_e"]:
+        z[4] = -(k["Cm0"] + k["Cm_alpha"] * alpha) / k["Cm_delta_e"]
+    lo, hi = problem.bounds()
+    return np.clip(z, lo + 1e-9 * (hi - lo), hi - 1e-9 * (hi - lo))
+
+
+def _lift_hint(ac: Aircraft, cond: TrimCondition) -> str:
     """Why a trim may not exist: the lift coefficient needed exceeds the lift model's maximum."""
     qS = 0.5 * ac.rho(cond.altitude) * cond.speed ** 2 * ac.S
     load_factor = math.cos(cond.climb) * math.hypot(1.0, cond.speed * math.cos(cond.climb)
@@ -320,13 +337,21 @@ def trim(model: Model, condition: TrimCondition | None = None) -> TrimResult:
         raise InputError(f"{model.name}: give --speed (m/s): the vehicle file has no operating_point")
     problem = _Problem(model, ac, condition)
     lo, hi = problem.bounds()
-    with np.errstate(all="ignore"):
-        try:
-            sol = least_squares(problem.equations, problem.guess(), bounds=(lo, hi), method="trf",
-                                xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=400,
-                                x_scale=np.r_[np.full(4, 0.1), np.full(4, 0.1)])
-        except (ValueError, FloatingPointError, InputError) as exc:
-            raise NumericalError(f"{model.name}: trim failed at {condition.describe()}: {exc}") from None
+    sol = None
+    # the small-angle guess first; only if that fails, restarts at other incidences (a
+    # failed trim is reported only when none of them converges)
+    for start in problem.starts():
+        with np.errstate(all="ignore"):
+            try:
+                trial = least_squares(problem.equations, start, bounds=(lo, hi), method="trf",
+                                      xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=400,
+                                      x_scale=np.full(8, 0.1))
+            except (ValueError, FloatingPointError, InputError) as exc:
+                raise NumericalError(f"{model.name}: trim failed at {condition.describe()}: {exc}") from None
+        if sol is None or np.max(np.abs(trial.fun)) < np.max(np.abs(sol.fun)):
+            sol = trial
+        if np.max(np.abs(sol.fun)) <= TRIM_TOL:
+            break
     z = sol.x
     res = problem.equations(z)
     span = hi - lo
@@ -340,7 +365,7 @@ def trim(model: Model, condition: TrimCondition | None = None) -> TrimResult:
             limited.append(f"{c} at its {'upper' if hi[k] - z[k] < z[k] - lo[k] else 'lower'} limit")
         angles = [n for k, n in enumerate(_UNKNOWNS[:4]) if abs(z[k]) >= _ANGLE_BOUND - 1e-9]
         limited += [f"{n} at the search bound ±{deg(_ANGLE_BOUND):.1f} deg" for n in angles]
-        lift_hint = _lift_hint(ac, condition, z)
+        lift_hint = _lift_hint(ac, condition)
         if lift_hint:
             limited.insert(0, lift_hint)
         why = "; ".join(limited) if limited else (

@@ -95,8 +95,8 @@ def attitude_run(model: Model, initial_euler=None, initial_rates=None, duration:
         Output sampling of the dense solution.
     """
     if model.kind != KIND:
-        raise InputError(f"{model.name}: simulate runs {KIND} vehicles; kind '{model.kind}' has its "
-                         "own maneuver commands")
+        raise InputError(f"{model.name}: simulate runs {KIND} vehicles (attitude regulation); "
+                         f"kind '{model.kind}' is not one")
     sat = model.parameters["satellite"]
     ctl = model.parameters["controller"]
     defaults = model.parameters["simulation"]
