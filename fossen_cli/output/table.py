@@ -8,8 +8,14 @@ __all__ = ["format_table", "fmt", "fmt_time"]
 
 
 def fmt(value: float | None, spec: str = ".4f") -> str:
-    """A number, or an en dash where it does not apply."""
-    return "–" if value is None else format(value, spec)
+    """A number (never "-0.0000"), or an en dash where it does not apply."""
+    if value is None:
+        return "–"
+    text = format(value, spec)
+    try:
+        return text.lstrip("-") if float(text) == 0.0 else text
+    except ValueError:
+        return text
 
 
 def fmt_time(value: float | None) -> str:

@@ -9,7 +9,7 @@ import numpy as np
 from fossen_cli.analysis.linearize import Linearization
 from fossen_cli.analysis.trim import EQUATIONS, TrimResult
 from fossen_cli.output.files import csv_bytes
-from fossen_cli.output.table import format_table
+from fossen_cli.output.table import fmt, format_table
 from fossen_cli.units import deg
 
 __all__ = ["trim_text", "trim_json", "linearize_text", "linearize_json", "matrices_csv"]
@@ -144,9 +144,9 @@ def linearize_text(lin: Linearization) -> str:
     if lin.trim is not None:
         t = lin.trim
         out.append(f"{lin.vehicle}: linearized at the trim {t.condition.describe()}")
-        out.append(f"  alpha {deg(t.alpha):.4f} deg, theta {deg(t.theta):.4f} deg, phi "
-                   f"{deg(t.phi):.4f} deg; controls "
-                   + ", ".join(f"{n} {v:.4f}" if n == "delta_t" else f"{n} {deg(v):.4f} deg"
+        out.append(f"  alpha {fmt(deg(t.alpha))} deg, theta {fmt(deg(t.theta))} deg, phi "
+                   f"{fmt(deg(t.phi))} deg; controls "
+                   + ", ".join(f"{n} {fmt(v)}" if n == "delta_t" else f"{n} {fmt(deg(v))} deg"
                                for n, v in t.controls.items())
                    + f"; residual {t.residual:.2g}")
     elif lin.set_point is not None:
