@@ -124,6 +124,58 @@ def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None) -> 
     _emit(as_json, modes_json(result), modes_text(result) if not as_json else "")
 
 
+SpeedOpt = Annotated[float | None, typer.Option(
+    "--speed", help="approach speed (m/s) replacing the file's, for kinds that take one")]
+
+
+@app.command()
+@_reports_errors
+def nomoto(
+    vehicle: VehicleArg,
+    step: Annotated[float, typer.Option("--step", help="rudder step for the fit of nonlinear models (deg)")]
+    = 5.0,
+    duration: Annotated[float, typer.Option("--duration", help="fit window of the rudder step (s)")] = 200.0,
+    speed: SpeedOpt = None,
+    as_json: JsonOpt = False,
+    out: OutOpt = None,
+) -> None:
+    """Nomoto K, T1, T2, T3 and T, course stability, pivot point; step-response fit of nonlinear ships."""
+    from fossen_cli.analysis.nomoto import nomoto as run_nomoto
+    from fossen_cli.factory import load_model
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.output.nomoto import nomoto_csv, nomoto_json, nomoto_png, nomoto_text
+
+    result = run_nomoto(load_model(vehicle, speed=speed), step_deg=step, duration_s=duration)
+    if out is not None:
+        write_outputs(out, {"nomoto.csv": nomoto_csv(result), "nomoto_fit.png": nomoto_png(result)})
+    _emit(as_json, nomoto_json(result), nomoto_text(result) if not as_json else "")
+
+
+@app.command()
+@_reports_errors
+def bode(
+    vehicle: VehicleArg,
+    input_name: Annotated[str | None, typer.Option("--input", help="input name (default: per kind)")] = None,
+    output_name: Annotated[str | None, typer.Option("--output", help="output name (default: per kind)")]
+    = None,
+    wmin: Annotated[float | None, typer.Option("--wmin", help="lowest frequency (rad/s)")] = None,
+    wmax: Annotated[float | None, typer.Option("--wmax", help="highest frequency (rad/s)")] = None,
+    speed: SpeedOpt = None,
+    as_json: JsonOpt = False,
+    out: OutOpt = None,
+) -> None:
+    """Bode plot (gain dB, phase deg) of the vehicle's linear model(s); Nomoto 1st and 2nd order together."""
+    from fossen_cli.analysis.frequency import bode as run_bode
+    from fossen_cli.factory import load_model
+    from fossen_cli.output.bode import bode_csv, bode_json, bode_png, bode_text
+    from fossen_cli.output.files import write_outputs
+
+    result = run_bode(load_model(vehicle, speed=speed), input_name, output_name, wmin, wmax)
+    if out is not None:
+        write_outputs(out, {"bode.csv": bode_csv(result), "bode.png": bode_png(result)})
+    _emit(as_json, bode_json(result), bode_text(result) if not as_json else "")
+
+
 def main() -> None:
     """Console-script entry point."""
     app()

@@ -19,6 +19,7 @@ __all__ = [
     "deg",
     "rad",
     "per_rad_factor",
+    "polynomial_factor",
 ]
 
 #: metres per unit of length
@@ -71,3 +72,13 @@ def per_rad_factor(angle_unit: str, equation_angular: bool, variable_angular: bo
     """
     k = ANGLE[angle_unit]
     return k ** (int(equation_angular) - int(variable_angular))
+
+
+def polynomial_factor(angle_unit: str, power: int) -> float:
+    """Factor turning the coefficient of x^power in an angle-valued polynomial H(x) of an
+    angular quantity x (both in ``angle_unit``) into the coefficient for radians.
+
+    With k radians per unit, H_rad(x) = k·H_unit(x/k), so the coefficient of x^j scales
+    by k^(1 − j): the linear term is unchanged, a constant bias scales by k, a cubic by 1/k².
+    """
+    return ANGLE[angle_unit] ** (1 - power)

@@ -16,6 +16,8 @@ KIND_MODULES = {
     "aircraft-linear": "fossen_cli.models.aircraft_linear",
     "state-space": "fossen_cli.models.state_space",
     "ship-abkowitz": "fossen_cli.models.abkowitz",
+    "nomoto": "fossen_cli.models.nomoto",
+    "ship-linear": "fossen_cli.models.ship_linear",
 }
 
 

@@ -1,0 +1,234 @@
+"""Frequency responses (Bode) of every linear model in the tool, via python-control.
+
+What is drawn per kind:
+
+- ships (nonlinear kinds linearized at the approach condition, ``ship-linear``): the linear
+  steering model (rudder angle δ → v, r, (p, phi,) psi), labelled ``linear``, with the
+  first-order Nomoto model (and, for a ship with roll, the decoupled second-order one) of
+  r/δ and ψ/δ beside it; default pairs δ → r and δ → ψ;
+- ``nomoto``: the file's model (``nomoto-2nd-order`` or ``nomoto-1st-order``) and, for a
+  second-order model, its first-order equivalent, for r/δ and ψ/δ (default both);
+- every other kind with a linear model (aircraft, state space): ``linear``, default pairs
+  elevator → pitch rate, aileron → roll rate, rudder → yaw rate where the model has them,
+  else every input/output pair.
+
+Gains are in dB of the ratio in the model's SI units (rad, rad/s, m/s). Phases are
+unwrapped along frequency and start on the branch of their low-frequency asymptote
+K0 s^m: 90 m° for K0 > 0, 90 m − 180° for K0 < 0. A stable ψ/δ starts at −90°, and a
+course-unstable Nomoto model with K < 0 at −270° — the seed's convention of shifting such
+a phase by −360°.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from fossen_cli.analysis.nomoto import NomotoConstants, nomoto_from_state_space
+from fossen_cli.analysis.steering import is_ship, steering_model
+from fossen_cli.errors import InputError
+from fossen_cli.models.base import Model, Signal
+
+__all__ = ["FrequencyResponse", "BodeResult", "bode", "SHIP_BAND", "POINTS"]
+
+#: default band of ship and Nomoto models (the seed's figure), rad/s
+SHIP_BAND = (1e-4, 1e1)
+#: frequencies per response (log spaced)
+POINTS = 400
+_AIRCRAFT_PAIRS = (("delta_e", "q"), ("delta_a", "p"), ("delta_r", "r"))
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """Gain (dB) and phase (deg) of one input → output pair of one model."""
+
+    model: str
+    input: str
+    output: str
+    input_unit: str
+    output_unit: str
+    w: np.ndarray
+    magnitude_db: np.ndarray
+    phase_deg: np.ndarray
+
+
+@dataclass(frozen=True)
+class BodeResult:
+    vehicle: str
+    kind: str
+    origin: str
+    responses: tuple[FrequencyResponse, ...]
+
+
+@dataclass
+class _Source:
+    """One linear model: SISO systems per (input, output)."""
+
+    label: str
+    pairs: dict
+
+
+def _siso_all(label: str, sys: control.StateSpace, ins: list[str], outs: list[str]) -> _Source:
+    pairs = {}
+    for j, i_name in enumerate(ins):
+        for k, o_name in enumerate(outs):
+            pairs[(i_name, o_name)] = sys[k, j]
+    return _Source(label, pairs)
+
+
+def _nomoto_sources(c: NomotoConstants, rudder: str, label_given: str | None) -> list[_Source]:
+    out = []
+    if label_given is not None:
+        out.append(_Source(label_given, {(rudder, "r"): c.transfer_function(),
+                                         (rudder, "psi"): c.transfer_function(heading=True)}))
+    out.append(_Source("nomoto-1st-order", {
+        (rudder, "r"): c.transfer_function(first_order=True),
+        (rudder, "psi"): c.transfer_function(first_order=True, heading=True)}))
+    return out
+
+
+def _systems(model: Model):
+    """(sources, signals by name, default pairs, origin text, default band or None)."""
+    params = model.parameters
+    if "nomoto_order" in params:
+        states = [s for s in model.states if s.meaning in ("r", "psi")]
+        dyn = [i for i, s in enumerate(model.states) if s.meaning != "psi"]
+        A = np.asarray(model.linear.A)
+        c = nomoto_from_state_space(A[np.ix_(dyn, dyn)], np.asarray(model.linear.B)[dyn, 0],
+                                    [model.states[i].meaning for i in dyn].index("r"))
+        order = params["nomoto_order"]
+        label = f"nomoto-{'2nd' if order == 2 else '1st'}-order"
+        # the file's model straight from its state space; the 1st-order equivalent beside it
+        idx = [model.state_names.index(s.name) for s in states]
+        given = _siso_all(label, model.linear[idx, :], ["delta"], [s.name for s in states])
+        sources = [given] + ([] if order == 1 else _nomoto_sources(c, "delta", None))
+        signals = {s.name: s for s in states} | {s.name: s for s in model.inputs}
+        pairs = [("delta", "r"), ("delta", "psi")]
+        origin = "Nomoto model" + (" linearized at r = 0" if params.get("nonlinear") else "")
+        return sources, signals, pairs, origin, SHIP_BAND
+    if is_ship(model):
+        sm = steering_model(model)
+        names = sm.state_names
+        rudder = sm.rudder.name
+        sources = [_siso_all("linear", sm.ss(), [rudder], names)]
+        A2, b2 = sm.sway_yaw()
+        c = nomoto_from_state_space(A2, b2, 1)
+        psi = sm.states[sm.index("psi")].name
+        r = sm.states[sm.index("r")].name
+        extra = _nomoto_sources(c, rudder, "nomoto-2nd-order" if sm.has_roll else None)
+        for src in extra:  # name the outputs as the ship model does
+            src.pairs = {(i, r if o == "r" else psi): g for (i, o), g in src.pairs.items()}
+        sources += extra
+        signals = {s.name: s for s in sm.states} | {rudder: sm.rudder}
+        return sources, signals, [(rudder, r), (rudder, psi)], sm.origin, SHIP_BAND
+    if model.linear is None:
+        raise InputError(f"{model.name}: kind '{model.kind}' has no linear model for a Bode plot")
+    sys = model.linear
+    ins, outs = list(sys.input_labels), list(sys.output_labels)
+    signals = {s.name: s for s in model.inputs} | {s.name: s for s in (model.outputs or model.states)}
+    out_meaning = {s.name: s.meaning for s in (model.outputs or model.states)}
+    pairs = []
+    for surface, rate in _AIRCRAFT_PAIRS:
+        i_name = next((i for i in ins if i in (surface, f"{surface}_cmd")), None)
+        o_name = next((o for o in outs if out_meaning.get(o, o) == rate), None)
+        if i_name and o_name:
+            pairs.append((i_name, o_name))
+    if not pairs:
+        pairs = [(i, o) for i in ins for o in outs]
+    return [_siso_all("linear", sys, ins, outs)], signals, pairs, f"linear model (kind {model.kind})", None
+
+
+def _band(sources: list[_Source]) -> tuple[float, float]:
+    mags = []
+    for src in sources:
+        for g in src.pairs.values():
+            for p in np.concatenate([control.poles(g), control.zeros(g)]):
+                if abs(p) > 1e-12:
+                    mags.append(abs(p))
+    if not mags:
+        return 1e-3, 1e2
+    return 10.0 ** math.floor(math.log10(min(mags) / 10)), 10.0 ** math.ceil(math.log10(max(mags) * 10))
+
+
+def _branch(w: np.ndarray, db: np.ndarray, phase_deg: np.ndarray) -> np.ndarray:
+    """Shift an unwrapped phase by whole turns onto its low-frequency asymptote's branch.
+
+    Below its first break a response is G ≈ K0 s^m: gain slope 20 m dB/decade and phase
+    90 m° for K0 > 0, 90 m − 180° for K0 < 0. m comes from the first gain slope, the sign
+    of K0 from the first phase; the curve is then moved by 360° turns to start nearest to
+    that value. A course-unstable Nomoto ψ/δ (K < 0, one integrator) thus starts at −270°.
+    """
+    if w.size < 2 or not np.all(np.isfinite(db[:2])):
+        return phase_deg
+    m = round((db[1] - db[0]) / (math.log10(w[1] / w[0]) * 20.0))
+    offset = (phase_deg[0] - 90.0 * m + 180.0) % 360.0 - 180.0  # in [-180, 180)
+    target = 90.0 * m - (180.0 if abs(offset) > 90.0 else 0.0)
+    return phase_deg - 360.0 * round((phase_deg[0] - target) / 360.0)
+
+
+def _select(pairs_default, ins: list[str], outs: list[str], input_name, output_name):
+    if input_name is not None and input_name not in ins:
+        raise InputError(f"--input {input_name}: no such input (valid: {', '.join(ins)})")
+    if output_name is not None and output_name not in outs:
+        raise InputError(f"--output {output_name}: no such output (valid: {', '.join(outs)})")
+    if input_name is not None and output_name is not None:
+        return [(input_name, output_name)]
+    chosen = [p for p in pairs_default
+              if (input_name is None or p[0] == input_name) and (output_name is None or p[1] == output_name)]
+    if chosen:
+        return chosen
+    if input_name is not None:
+        return [(input_name, o) for o in outs]
+    return [(i, output_name) for i in ins]
+
+
+def bode(model: Model, input_name: str | None = None, output_name: str | None = None,
+         wmin: float | None = None, wmax: float | None = None, points: int = POINTS) -> BodeResult:
+    """Frequency responses of the model's linear model(s).
+
+    Parameters
+    ----------
+    input_name, output_name : str, optional
+        Restrict to this input and/or output (default: the kind's sensible pairs).
+    wmin, wmax : float, optional
+        Frequency band (rad/s); default per kind (ships 1e-4 … 10 rad/s, others a decade
+        beyond the slowest and fastest pole or zero).
+
+    Raises
+    ------
+    InputError
+        For an unknown input or output name (the message lists the valid ones) or a bad band.
+    """
+    sources, signals, defaults, origin, band = _systems(model)
+    ins = list(dict.fromkeys(i for src in sources for (i, _) in src.pairs))
+    outs = list(dict.fromkeys(o for src in sources for (_, o) in src.pairs))
+    pairs = _select(defaults, ins, outs, input_name, output_name)
+    lo, hi = band if band is not None else _band(sources)
+    lo = lo if wmin is None else wmin
+    hi = hi if wmax is None else wmax
+    if not (lo > 0 and hi > lo and math.isfinite(hi)):
+        raise InputError(f"frequency band must satisfy 0 < wmin < wmax, got {lo:g} … {hi:g} rad/s")
+    w = np.logspace(math.log10(lo), math.log10(hi), points)
+    responses = []
+    for i_name, o_name in pairs:
+        for src in sources:
+            g = src.pairs.get((i_name, o_name))
+            if g is None:
+                continue
+            resp = control.frequency_response(g, w)
+            mag = np.asarray(resp.magnitude, dtype=float).reshape(-1)
+            phase = np.unwrap(np.asarray(resp.phase, dtype=float).reshape(-1))
+            with np.errstate(divide="ignore"):
+                db = 20.0 * np.log10(mag)
+            responses.append(FrequencyResponse(
+                src.label, i_name, o_name, _unit(signals, i_name), _unit(signals, o_name), w, db,
+                _branch(w, db, np.degrees(phase))))
+    return BodeResult(model.name, model.kind, origin, tuple(responses))
+
+
+def _unit(signals: dict[str, Signal], name: str) -> str:
+    s = signals.get(name)
+    return s.unit if s is not None else ""

@@ -1,0 +1,294 @@
+"""Nomoto models, course stability and pivot point of a ship (seed 7.2).
+
+From a linear steering model the yaw-rate transfer function
+
+    r/δ (s) = (b1 s + b0) / (a2 s² + a1 s + a0) = K (1 + T3 s) / ((1 + T1 s)(1 + T2 s))
+
+gives K = b0/a0, T3 = b1/b0 and T1, T2 = −1/(poles), T1 the slower one; the first-order
+equivalent is r/δ = K/(1 + T s), T = T1 + T2 − T3 (the first moment of r/δ at s = 0).
+For a ship with roll the second-order model is that of the decoupled sway–yaw block (roll
+coupling neglected, as the seed does in 7.4); the exact low-frequency K and T of the
+coupled r/δ are reported beside it.
+
+Course stability: the poles of the sway–yaw(–roll) dynamics (heading excluded); the
+criterion is C = Π(−λ_i L/U), the product of the negated poles in the time unit L/U —
+for the sway–yaw model det(M'⁻¹N') = (Y_v'N_r' − N_v'Y_r')/det M' (the m'u0' terms inside
+Y_r', N_r' as in the Mariner data) = 1/(T1'T2'); C > 0 for a course-stable ship.
+
+Pivot point (seed 7.2.4): x_p = −v/r in the steady turn of the linear model, measured
+from the point whose sway velocity v the model uses, forward positive; for the two-state
+model x_p = −L (N_r'Y_δ' − Y_r'N_δ')/(Y_v'N_δ' − N_v'Y_δ') in the prime system.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from fossen_cli.analysis.steering import SteeringModel, is_ship, steering_model
+from fossen_cli.analysis.stepfit import FIT_SAMPLE_S, StepFit, is_symmetric, step_fit
+from fossen_cli.errors import InputError, NumericalError
+from fossen_cli.models.base import Model
+from fossen_cli.units import rad
+
+__all__ = ["NomotoConstants", "NomotoResult", "LinearStep", "linear_steps", "nomoto",
+           "nomoto_from_polynomials", "nomoto_from_state_space", "low_frequency_gain_and_time",
+           "course_stable", "nondimensional"]
+
+
+@dataclass(frozen=True)
+class NomotoConstants:
+    """K (1/s), T1, T2, T3 (s); a first-order model has T2 = T3 = 0 and T1 = T."""
+
+    K: float
+    T1: float
+    T2: float
+    T3: float
+    order: int = 2
+
+    @property
+    def T(self) -> float:
+        """First-order equivalent time constant T = T1 + T2 − T3."""
+        return self.T1 + self.T2 - self.T3
+
+    def transfer_function(self, first_order: bool = False, heading: bool = False) -> control.TransferFunction:
+        """r/δ (or ψ/δ with ``heading``) of the 2nd- or 1st-order model."""
+        if first_order:
+            num, den = [self.K], [self.T, 1.0]
+        else:
+            num = [self.K * self.T3, self.K]
+            den = np.polymul([self.T1, 1.0], [self.T2, 1.0])
+        if heading:
+            den = np.polymul(den, [1.0, 0.0])
+        return control.tf(num, den)
+
+
+@dataclass(frozen=True)
+class LinearStep:
+    """Step responses r(t) (rad/s) of the 2nd- and 1st-order Nomoto models to a rudder step."""
+
+    rudder_deg: float
+    t: np.ndarray
+    r_second: np.ndarray
+    r_first: np.ndarray
+
+
+def linear_steps(c: NomotoConstants, rudders_deg, duration_s: float) -> tuple[LinearStep, ...]:
+    """python-control step responses of both Nomoto models, sampled like the step fits."""
+    t = np.linspace(0.0, duration_s, int(round(duration_s / FIT_SAMPLE_S)) + 1)
+    g2 = c.transfer_function()
+    g1 = c.transfer_function(first_order=True)
+    out = []
+    for d in rudders_deg:
+        r2 = np.asarray(control.step_response(g2, T=t).outputs).reshape(-1) * rad(d)
+        r1 = np.asarray(control.step_response(g1, T=t).outputs).reshape(-1) * rad(d)
+        out.append(LinearStep(float(d), t, r2, r1))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class NomotoResult:
+    """Everything ``fossen nomoto`` reports; angles in rad inside, rates in rad/s."""
+
+    vehicle: str
+    kind: str
+    origin: str
+    speed_mps: float | None
+    L_m: float | None
+    constants: NomotoConstants
+    nondimensional: dict | None
+    course_stable: bool
+    stability_criterion: float | None
+    poles: tuple[complex, ...]
+    pivot_x_m: float | None
+    pivot_x_over_L: float | None
+    coupled_K: float | None
+    coupled_T: float | None
+    nonlinear: bool
+    symmetric: bool | None
+    step_deg: float
+    duration_s: float
+    step_fits: tuple[StepFit, ...]
+    linear_steps: tuple[LinearStep, ...]
+
+    def K_difference_percent(self, fit: StepFit) -> float:
+        """How much a fitted K differs from the linear K, in % of the linear K."""
+        return 100.0 * (fit.K - self.constants.K) / self.constants.K
+
+
+def nomoto_from_polynomials(num, den) -> NomotoConstants:
+    """Nomoto constants of r/δ = num(s)/den(s) (coefficients highest power first).
+
+    Raises
+    ------
+    NumericalError
+        When r/δ is not of Nomoto form: a pole or zero at s = 0, complex poles, or a
+        degree other than 1/1 or 1/2.
+    """
+    num = np.trim_zeros(np.atleast_1d(np.asarray(num, dtype=float)), "f")
+    den = np.trim_zeros(np.atleast_1d(np.asarray(den, dtype=float)), "f")
+    scale = np.max(np.abs(den))
+    # coefficients at rounding level of the realisation are zeros
+    num = np.where(np.abs(num) < 1e-13 * np.max(np.abs(num)), 0.0, num)
+    if den.size not in (2, 3) or num.size > den.size - 1 or num.size == 0:
+        raise NumericalError(f"r/δ is not of Nomoto form (numerator degree {num.size - 1}, "
+                             f"denominator degree {den.size - 1})")
+    a0, b0 = den[-1], num[-1]
+    if abs(a0) <= 1e-14 * scale:
+        raise NumericalError("r/δ has a pole at s = 0: the yaw rate has no steady state (K undefined)")
+    if b0 == 0:
+        raise NumericalError("r/δ has a zero at s = 0: no steady yaw rate for a constant rudder")
+    K = float(b0 / a0)
+    if den.size == 2:
+        return NomotoConstants(K, float(den[0] / a0), 0.0, 0.0, order=1)
+    T3 = float(num[-2] / b0) if num.size == 2 else 0.0
+    poles = np.roots(den)
+    if np.any(np.abs(poles.imag) > 1e-9 * np.max(np.abs(poles))):
+        raise NumericalError(f"r/δ has complex poles {poles[0]:.4g}, {poles[1]:.4g}: no real Nomoto "
+                             "time constants T1, T2")
+    Ts = sorted((float(-1.0 / p.real) for p in poles), key=abs, reverse=True)
+    return NomotoConstants(K, Ts[0], Ts[1], T3, order=2)
+
+
+def nomoto_from_state_space(A: np.ndarray, b: np.ndarray, r_index: int) -> NomotoConstants:
+    """Nomoto constants of the yaw rate (state ``r_index``) of x' = A x + b δ."""
+    n = A.shape[0]
+    C = np.zeros((1, n))
+    C[0, r_index] = 1.0
+    G = control.ss2tf(control.ss(A, np.reshape(b, (n, 1)), C, np.zeros((1, 1))))
+    return nomoto_from_polynomials(G.num[0][0], G.den[0][0])
+
+
+def low_frequency_gain_and_time(A: np.ndarray, b: np.ndarray, r_index: int) -> tuple[float, float]:
+    """Exact K = G(0) and T = −G'(0)/G(0) of r/δ for x' = A x + b δ (any order).
+
+    G(s) = c (sI − A)⁻¹ b: G(0) = −c A⁻¹ b and G'(0) = −c A⁻² b.
+    """
+    try:
+        y1 = np.linalg.solve(A, np.reshape(b, -1))
+        y2 = np.linalg.solve(A, y1)
+    except np.linalg.LinAlgError:
+        raise NumericalError("the steering model is singular: no steady turn for a constant rudder") \
+            from None
+    K = -y1[r_index]
+    if K == 0:
+        raise NumericalError("zero steady yaw rate for a constant rudder")
+    return float(K), float(y2[r_index] / K)
+
+
+def course_stable(poles) -> bool:
+    """All poles strictly in the left half plane (to rounding)."""
+    poles = np.asarray(poles, dtype=complex)
+    tol = 1e-9 * max(1e-300, float(np.max(np.abs(poles))))
+    return bool(np.all(poles.real < -tol))
+
+
+def nondimensional(c: NomotoConstants, L: float, U: float) -> dict:
+    """K' = (L/U) K and T' = (U/L) T for T, T1, T2, T3 (seed 7.2.5)."""
+    return {"K": c.K * L / U, "T": c.T * U / L, "T1": c.T1 * U / L, "T2": c.T2 * U / L,
+            "T3": c.T3 * U / L}
+
+
+def _criterion(poles, L: float | None, U: float | None) -> float | None:
+    if not L or not U:
+        return None
+    return float(np.real(np.prod(-np.asarray(poles, dtype=complex) * L / U)))
+
+
+def _pivot(sm: SteeringModel) -> tuple[float | None, float | None]:
+    lat = sm.lateral
+    A = sm.A[np.ix_(lat, lat)]
+    b = sm.B[lat, 0]
+    try:
+        x = np.linalg.solve(A, -b)
+    except np.linalg.LinAlgError:
+        return None, None
+    names = [sm.states[i].meaning for i in lat]
+    v, r = x[names.index("v")], x[names.index("r")]
+    if r == 0:
+        return None, None
+    xp = float(-v / r)
+    return xp, (xp / sm.L_m if sm.L_m else None)
+
+
+def _fits(model: Model, step_deg: float, duration_s: float, T_lin: float) -> tuple[bool, tuple]:
+    symmetric = is_symmetric(model)
+    steps = (step_deg,) if symmetric else (step_deg, -step_deg)
+    return symmetric, tuple(step_fit(model, s, duration_s, time_scale_s=T_lin) for s in steps)
+
+
+def nomoto(model: Model, step_deg: float = 5.0, duration_s: float = 200.0) -> NomotoResult:
+    """Nomoto analysis of a ship or a Nomoto vehicle.
+
+    Parameters
+    ----------
+    model : Model
+        A ship model (see :mod:`fossen_cli.analysis.steering`) or a ``nomoto`` model.
+    step_deg : float
+        Rudder step (deg) for the step-response fit of nonlinear models.
+    duration_s : float
+        Fit window (s).
+
+    Returns
+    -------
+    NomotoResult
+
+    Examples
+    --------
+    >>> from fossen_cli.factory import load_model
+    >>> r = nomoto(load_model("cargo_ship_nomoto"))
+    >>> round(r.constants.T, 1)
+    107.3
+    """
+    if not math.isfinite(step_deg) or step_deg == 0:
+        raise InputError(f"--step must be a non-zero number of degrees, got {step_deg:g}")
+    params = model.parameters
+    L, U = params.get("L_m"), params.get("U0_mps")
+    coupled_K = coupled_T = None
+    pivot = (None, None)
+    if "nomoto_order" in params:
+        sys = model.linear
+        names = model.state_names
+        dyn = [i for i, s in enumerate(model.states) if s.meaning != "psi"]
+        A = np.asarray(sys.A)[np.ix_(dyn, dyn)]
+        b = np.asarray(sys.B)[dyn, 0]
+        constants = nomoto_from_state_space(A, b, [names[i] for i in dyn].index("r"))
+        if params["nomoto_order"] == 1:
+            constants = NomotoConstants(constants.K, constants.T1, 0.0, 0.0, order=1)
+        poles = tuple(complex(p) for p in np.linalg.eigvals(A))
+        origin = (f"nomoto model of order {params['nomoto_order']}"
+                  + (", linearized at r = 0 (Norrbin/Bech term)" if params.get("nonlinear") else ""))
+    elif is_ship(model):
+        sm = steering_model(model)
+        A2, b2 = sm.sway_yaw()
+        constants = nomoto_from_state_space(A2, b2, 1)
+        lat = sm.lateral
+        A = sm.A[np.ix_(lat, lat)]
+        poles = tuple(complex(p) for p in np.linalg.eigvals(A))
+        pivot = _pivot(sm)
+        if sm.has_roll:
+            r_index = [sm.states[i].meaning for i in lat].index("r")
+            coupled_K, coupled_T = low_frequency_gain_and_time(A, sm.B[lat, 0], r_index)
+        origin = sm.origin + (": decoupled sway–yaw block (roll neglected)" if sm.has_roll else "")
+    else:
+        raise InputError(f"{model.name}: kind '{model.kind}' is not a ship or Nomoto model "
+                         "(needs sway v, yaw rate r and a rudder)")
+    poles = tuple(sorted(poles, key=lambda z: (abs(z), z.imag)))
+    nonlinear = model.linear is None or bool(params.get("nonlinear"))
+    symmetric, fits = (None, ())
+    if nonlinear:
+        symmetric, fits = _fits(model, step_deg, duration_s, constants.T)
+    return NomotoResult(
+        vehicle=model.name, kind=model.kind, origin=origin, speed_mps=U, L_m=L,
+        constants=constants,
+        nondimensional=nondimensional(constants, L, U) if L and U else None,
+        course_stable=course_stable(poles),
+        stability_criterion=_criterion(poles, L, U),
+        poles=poles, pivot_x_m=pivot[0], pivot_x_over_L=pivot[1],
+        coupled_K=coupled_K, coupled_T=coupled_T, nonlinear=nonlinear, symmetric=symmetric,
+        step_deg=float(step_deg), duration_s=float(duration_s), step_fits=fits,
+        linear_steps=linear_steps(constants, [f.rudder_deg for f in fits] or [step_deg], duration_s),
+    )

@@ -1,0 +1,154 @@
+"""The linear steering model of any ship: sway–yaw (and roll) with the rudder angle as input.
+
+Every ship kind declares what the analysis needs through its states and parameters:
+
+- states whose meaning (``Signal.quantity`` or name) is ``v`` (sway, m/s) and ``r`` (yaw
+  rate, rad/s), optionally ``p`` and ``phi`` (roll rate and angle) and ``psi`` (heading);
+- ``parameters["rudder_state"]``: the name of the rudder-angle *state* when the rudder is
+  driven through a servo (nonlinear kinds), or ``parameters["rudder_input"]`` when the
+  rudder angle is the model's input (linear kinds);
+- ``parameters["L_m"]`` and ``parameters["U0_mps"]``: length and approach speed.
+
+Kinds with an exact linear model (``model.linear``) give their matrices; nonlinear kinds are
+linearized with central differences at their operating point (``model.x0``, ``model.u0``:
+the approach condition, straight course, rudder zero). The steering model keeps the rows
+and columns of v, r (p, phi) and the rudder column — ∂f/∂δ of the rudder state, i.e. the
+servo is not part of it — plus the heading ψ (ψ̇ = r). Surge and any other states are
+frozen at the operating point, as in the seed's decoupled sway–yaw model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from fossen_cli.analysis.jacobian import jacobians
+from fossen_cli.errors import InputError
+from fossen_cli.models.base import Model, Signal
+
+__all__ = ["SteeringModel", "steering_model", "is_ship", "LATERAL_QUANTITIES"]
+
+#: meanings of the states a steering model keeps, in this order (psi last)
+LATERAL_QUANTITIES = ("v", "r", "p", "phi")
+
+
+@dataclass(frozen=True)
+class SteeringModel:
+    """x' = A x + B δ over [v, r, (p, phi,) psi] in SI units, δ the rudder angle (rad).
+
+    Attributes
+    ----------
+    states : tuple of Signal
+        The kept states of the ship model (heading last).
+    rudder : Signal
+        The rudder angle (the input of this model).
+    origin : str
+        How the matrices were obtained (exact, or linearized at which condition).
+    """
+
+    vehicle: str
+    kind: str
+    L_m: float | None
+    U_mps: float | None
+    states: tuple[Signal, ...]
+    rudder: Signal
+    A: np.ndarray
+    B: np.ndarray
+    origin: str
+
+    @property
+    def state_names(self) -> list[str]:
+        return [s.name for s in self.states]
+
+    def index(self, quantity: str) -> int | None:
+        """Position of the state meaning ``quantity`` (v, r, p, phi, psi), or None."""
+        for i, s in enumerate(self.states):
+            if s.meaning == quantity:
+                return i
+        return None
+
+    @property
+    def has_roll(self) -> bool:
+        return self.index("p") is not None
+
+    @property
+    def lateral(self) -> list[int]:
+        """Indices of the dynamic states (all but the heading)."""
+        psi = self.index("psi")
+        return [i for i in range(len(self.states)) if i != psi]
+
+    def ss(self) -> control.StateSpace:
+        """python-control model with every state as an output."""
+        names = self.state_names
+        n = len(names)
+        return control.ss(self.A, self.B, np.eye(n), np.zeros((n, 1)), states=names,
+                          inputs=[self.rudder.name], outputs=names, name=self.vehicle)
+
+    def sway_yaw(self) -> tuple[np.ndarray, np.ndarray]:
+        """A (2×2) and b (2) of the decoupled sway–yaw block [v, r] (seed 7.4: roll neglected)."""
+        idx = [self.index("v"), self.index("r")]
+        return self.A[np.ix_(idx, idx)], self.B[idx, 0]
+
+
+def _find(model: Model, quantity: str) -> int | None:
+    for i, s in enumerate(model.states):
+        if s.meaning == quantity:
+            return i
+    return None
+
+
+def is_ship(model: Model) -> bool:
+    """Whether ``model`` declares what :func:`steering_model` needs."""
+    has_rudder = "rudder_state" in model.parameters or "rudder_input" in model.parameters
+    return has_rudder and _find(model, "v") is not None and _find(model, "r") is not None
+
+
+def steering_model(model: Model) -> SteeringModel:
+    """The linear sway–yaw(–roll) model of a ship model, rudder angle as input.
+
+    Raises
+    ------
+    InputError
+        When the model is not a ship (no sway, yaw rate or rudder declared).
+    """
+    if not is_ship(model):
+        raise InputError(f"{model.name}: kind '{model.kind}' is not a ship model with sway v, "
+                         "yaw rate r and a rudder")
+    params = model.parameters
+    if model.linear is not None:
+        A, B = np.asarray(model.linear.A, dtype=float), np.asarray(model.linear.B, dtype=float)
+        origin = f"exact linear model (kind {model.kind})"
+    else:
+        A, B = jacobians(model.f, model.x0, model.u0)
+        origin = (f"{model.kind} linearized at its approach condition (U = {params.get('U0_mps', 0):g}"
+                  " m/s, straight course, rudder 0)")
+    names = model.state_names
+    rudder_state = params.get("rudder_state")
+    if rudder_state is not None:
+        j = names.index(rudder_state)
+        column = A[:, j]
+        rudder = model.states[j]
+    else:
+        j = model.input_names.index(params["rudder_input"])
+        column = B[:, j]
+        rudder = model.inputs[j]
+    keep = [i for q in LATERAL_QUANTITIES if (i := _find(model, q)) is not None]
+    A_lat = A[np.ix_(keep, keep)]
+    b_lat = column[keep]
+    psi = _find(model, "psi")
+    psi_row = A[psi, keep] if psi is not None else (np.array(keep) == _find(model, "r")).astype(float)
+    n = len(keep)
+    A_out = np.zeros((n + 1, n + 1))
+    A_out[:n, :n] = A_lat
+    A_out[n, :n] = psi_row
+    B_out = np.zeros((n + 1, 1))
+    B_out[:n, 0] = b_lat
+    states = tuple(model.states[i] for i in keep)
+    states += (model.states[psi] if psi is not None else
+               Signal("psi", "rad", role="integrator", description="heading"),)
+    rudder = Signal(rudder.name, rudder.unit, role="control",
+                    description="rudder angle, + turns to starboard")
+    return SteeringModel(model.name, model.kind, params.get("L_m"), params.get("U0_mps"), states,
+                         rudder, A_out, B_out, origin)

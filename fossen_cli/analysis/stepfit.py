@@ -1,0 +1,187 @@
+"""Nomoto constants identified from a simulated rudder step (seed 7.2, reference method).
+
+A rudder step of δ is applied to the model at its operating point (straight course at the
+approach speed); the yaw rate r(t) is sampled over the fit window and the first-order
+step response r(t) = K δ (1 − e^(−t/T)) is fitted by nonlinear least squares
+(``scipy.optimize.curve_fit``). The simulation continues past the window until the yaw
+rate is steady, to report the steady turning rate of the nonlinear model.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import OptimizeWarning, curve_fit
+
+from fossen_cli.errors import InputError, NumericalError
+from fossen_cli.maneuvers.simulate import simulate
+from fossen_cli.models.base import Model
+from fossen_cli.units import deg, rad
+
+__all__ = ["StepFit", "step_fit", "first_order_step", "is_symmetric", "FIT_SAMPLE_S"]
+
+#: sampling interval of the fitted yaw rate (s)
+FIT_SAMPLE_S = 0.5
+# quantities that change sign when the motion is mirrored about the centre plane
+_MIRRORED = {"v", "r", "p", "phi", "psi", "y", "beta", "delta", "delta_c", "delta_r", "delta_r_cmd"}
+
+
+@dataclass(frozen=True)
+class StepFit:
+    """One fitted rudder step. Rates in rad/s inside; ``*_deg*`` fields at the edge.
+
+    Attributes
+    ----------
+    rudder_deg : float
+        The rudder step (deg, + to starboard).
+    K, T : float
+        Fitted first-order Nomoto constants (1/s, s).
+    rms_deg_s : float
+        RMS of simulated minus fitted yaw rate over the fit window (deg/s).
+    steady_yaw_rate_deg_s : float or None
+        Yaw rate the simulation settles to (None if it did not settle by ``settle_s``).
+    t, r, r_fit : ndarray
+        Fit window samples (s) and the simulated and fitted yaw rates (rad/s).
+    """
+
+    rudder_deg: float
+    K: float
+    T: float
+    rms_deg_s: float
+    steady_yaw_rate_deg_s: float | None
+    settle_s: float
+    duration_s: float
+    t: np.ndarray
+    r: np.ndarray
+    r_fit: np.ndarray
+
+    @property
+    def fit_steady_yaw_rate_deg_s(self) -> float:
+        """K δ of the fitted model (deg/s)."""
+        return float(self.K * self.rudder_deg)
+
+
+def first_order_step(t, K: float, T: float, delta: float):
+    """r(t) = K δ (1 − e^(−t/T))."""
+    return K * delta * -np.expm1(-np.asarray(t) / T)
+
+
+def _index(model: Model, quantity: str) -> int:
+    for i, s in enumerate(model.states):
+        if s.meaning == quantity:
+            return i
+    raise InputError(f"{model.name}: no yaw-rate state (r) to fit")
+
+
+def _rudder_input(model: Model) -> int:
+    name = model.parameters.get("rudder_input")
+    if name is None or name not in model.input_names:
+        raise InputError(f"{model.name}: kind '{model.kind}' declares no rudder input")
+    return model.input_names.index(name)
+
+
+def is_symmetric(model: Model, rtol: float = 1e-9) -> bool:
+    """Whether the dynamics are mirror-symmetric about the centre plane.
+
+    Mirroring flips the sign of the lateral quantities (v, r, p, phi, psi, y and the rudder,
+    plus any states a kind lists in ``parameters["mirrored"]``); a symmetric hull satisfies
+    f(Mx, Mu) = M f(x, u). Checked at the operating point and at one state with lateral
+    motion; a hull with asymmetry terms (e.g. propeller-induced Y0, N0) fails at the first.
+    """
+    flipped = set(model.parameters.get("mirrored", ())) | _MIRRORED
+    flipped |= {model.parameters.get("rudder_state"), model.parameters.get("rudder_input")}
+    mx = np.array([-1.0 if (s.meaning in flipped or s.name in flipped) else 1.0 for s in model.states])
+    mu = np.array([-1.0 if (s.meaning in flipped or s.name in flipped) else 1.0 for s in model.inputs])
+    U = model.parameters.get("U0_mps") or 1.0
+    L = model.parameters.get("L_m") or 1.0
+    typical = {"v": 0.05 * U, "r": 0.05 * U / L, "p": 0.01, "phi": 0.02, "psi": 0.3, "y": 10.0,
+               "delta": 0.05, "beta": 0.02}
+    x1 = np.array(model.x0, dtype=float)
+    u1 = np.array(model.u0, dtype=float)
+    for i, s in enumerate(model.states):
+        if mx[i] < 0:
+            x1[i] += typical.get(s.meaning, 0.05)
+    for j in range(len(u1)):
+        if mu[j] < 0:
+            u1[j] += 0.05
+    for x, u in ((np.array(model.x0, dtype=float), np.array(model.u0, dtype=float)), (x1, u1)):
+        f = model.f(0.0, x, u)
+        g = model.f(0.0, mx * x, mu * u)
+        scale = np.maximum(np.abs(f), 1e-300)
+        if np.any(np.abs(mx * f - g) > rtol * scale + 1e-14 * np.max(np.abs(f))):
+            return False
+    return True
+
+
+def step_fit(model: Model, rudder_deg: float, duration_s: float = 200.0,
+             time_scale_s: float | None = None) -> StepFit:
+    """Simulate a rudder step and fit r(t) = K δ (1 − e^(−t/T)).
+
+    Parameters
+    ----------
+    model : Model
+        Any model with a yaw-rate state ``r`` and a declared ``rudder_input``.
+    rudder_deg : float
+        Rudder step (deg), applied at t = 0 as the rudder command (a servo, if the model
+        has one, follows at its own rate).
+    duration_s : float
+        Fit window (s); the reference method uses about 200 s.
+    time_scale_s : float, optional
+        A time constant of the model (e.g. the linear Nomoto T) that says how long to run
+        for the steady yaw rate: 10 |T| (at least the window, at most 20 windows).
+
+    Raises
+    ------
+    NumericalError
+        When the simulation fails or the least-squares fit does not converge.
+    """
+    if duration_s <= 0:
+        raise InputError(f"step duration must be positive, got {duration_s:g} s")
+    if rudder_deg == 0:
+        raise InputError("rudder step must not be zero")
+    ir = _index(model, "r")
+    ju = _rudder_input(model)
+    delta = rad(rudder_deg)
+    u = np.array(model.u0, dtype=float)
+    u[ju] += delta
+
+    def command(t, x):
+        return u
+
+    settle = duration_s if time_scale_s is None else min(max(duration_s, 10 * abs(time_scale_s)),
+                                                          20 * duration_s)
+    run = simulate(model, command, (0.0, settle))
+    t = np.linspace(0.0, duration_s, int(round(duration_s / FIT_SAMPLE_S)) + 1)
+    r = run.at(t)[ir]
+
+    # start from the data: gain from the last sample, time constant from the 63 % rise
+    r_end = r[-1]
+    k0 = r_end / delta if r_end != 0 else 1e-3
+    reached = np.nonzero(np.abs(r) >= 0.632 * abs(r_end))[0]
+    t0 = t[reached[0]] if reached.size and t[reached[0]] > 0 else duration_s / 5
+
+    def model_fn(tt, K, T):
+        return first_order_step(tt, K, T, delta)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", OptimizeWarning)
+        try:
+            with np.errstate(over="ignore", invalid="ignore"):
+                (K, T), _ = curve_fit(model_fn, t, r, p0=(k0, t0), maxfev=5000)
+        except (RuntimeError, OptimizeWarning, ValueError) as exc:
+            raise NumericalError(f"{model.name}: step-response fit ({rudder_deg:g} deg) did not "
+                                 f"converge: {exc}") from None
+    r_fit = model_fn(t, K, T)
+    if not (np.all(np.isfinite(r_fit)) and math.isfinite(K) and math.isfinite(T)):
+        raise NumericalError(f"{model.name}: step-response fit ({rudder_deg:g} deg) diverged")
+    rms = float(deg(np.sqrt(np.mean((r - r_fit) ** 2))))
+
+    # steady: the last tenth of the long run changes r by less than 0.1 %
+    r_late = run.at(np.array([0.9 * settle, settle]))[ir]
+    steady = abs(r_late[1] - r_late[0]) <= 1e-3 * max(abs(r_late[1]), 1e-12)
+    steady_rate = float(deg(r_late[1])) if steady else None
+    return StepFit(float(rudder_deg), float(K), float(T), rms, steady_rate, float(settle),
+                   float(duration_s), t, r, r_fit)

@@ -1,0 +1,134 @@
+"""Linear sway–yaw (optionally sway–roll–yaw) ship model in the prime system.
+
+The Davidson–Schiff / Fossen form (seed 7.1, ``mariner.md`` "Linear part"):
+
+    M ν̇' + N ν' + G φ = b δ,    ν' = nondimensional velocities in the order the file gives
+                                 (v' = v/U, r' = r L/U, p' = p L/U), time unit L/U,
+
+with φ̇ = p when the roll rate is among the velocities. M, N, b (and the roll restoring
+column G) are nondimensional; the model is made dimensional with the length L and the
+speed U, so one file holds for any speed (``speed=`` overrides U):
+
+    ν = S ν',  S = diag(U for v, U/L for r and p),  ν̇ = (U/L) S M⁻¹ (b δ − N S⁻¹ ν − G φ).
+
+States [velocities..., phi (with p), psi], input ``delta`` (the rudder angle, positive to
+starboard; ``rudder.sign`` says how the source's δ relates to it). Any Coriolis terms
+(m' u0' in N's yaw-rate column) belong inside N, as in the source's data set.
+"""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+
+from fossen_cli.models.base import Model, Signal
+from fossen_cli.units import to_si
+from fossen_cli.vehicles import Vehicle
+from fossen_cli.vehicles.schema import ListOf, Matrix, Number, Section, String, Vector
+
+__all__ = ["KIND", "DESCRIPTION", "SCHEMA", "build"]
+
+KIND = "ship-linear"
+DESCRIPTION = "linear sway-yaw(-roll) ship model M nu' + N nu + G phi = b delta in the prime system"
+
+_VELOCITIES = ("v", "r", "p")
+_SIGNALS = {
+    "v": Signal("v", "m/s", description="sway speed"),
+    "r": Signal("r", "rad/s", description="yaw rate"),
+    "p": Signal("p", "rad/s", description="roll rate"),
+}
+
+SCHEMA = {
+    "main": Section(fields={
+        "L": Number(positive=True, doc="length between perpendiculars (length unit)"),
+        "U0": Number(positive=True, doc="approach speed (length unit/s)"),
+    }),
+    "velocities": ListOf(item=String(choices=_VELOCITIES), min_length=2,
+                         doc="order of the rows and columns of M, N, b, G: v, r and optionally p"),
+    "coefficient_scale": Number(required=False, default=1.0, positive=True,
+                                doc="factor applied to M, N, b and G (e.g. 1e-5)"),
+    "M": Matrix(doc="nondimensional inertia matrix (rigid body plus added mass)"),
+    "N": Matrix(doc="nondimensional linear damping matrix (Coriolis terms included)"),
+    "b": Vector(doc="nondimensional rudder force/moment column"),
+    "G": Vector(required=False, doc="nondimensional roll restoring column (coefficient of phi)"),
+    "rudder": Section(required=False, default={"sign": 1.0}, fields={
+        "sign": Number(required=False, default=1.0, doc="source delta = sign * tool rudder (+1 or -1)"),
+    }),
+}
+
+
+def build(vehicle: Vehicle, speed: float | None = None) -> Model:
+    """Build the dimensional linear model of a checked ``ship-linear`` vehicle.
+
+    Parameters
+    ----------
+    speed : float, optional
+        Speed U in m/s replacing the file's approach speed.
+    """
+    d = vehicle.data
+    length = vehicle.units["length"]
+    L = to_si(d["main"]["L"], "length", length)
+    U = to_si(d["main"]["U0"], "length", length) if speed is None else float(speed)
+    if U <= 0:
+        raise vehicle.error(("main", "U0"), f"speed must be positive, got {U:g}")
+    vel = d["velocities"]
+    for i, name in enumerate(vel):
+        if vel.index(name) != i:
+            raise vehicle.error(("velocities", i), f"'{name}' is listed twice")
+    for need in ("v", "r"):
+        if need not in vel:
+            raise vehicle.error(("velocities",), f"must contain '{need}' (sway and yaw rate)")
+    n = len(vel)
+    k = d["coefficient_scale"]
+    M, N, b = d["M"] * k, d["N"] * k, d["b"] * k
+    for key, value in (("M", M), ("N", N)):
+        if value.shape != (n, n):
+            raise vehicle.error((key,), f"shape {value.shape[0]}x{value.shape[1]} does not match "
+                                        f"{n} velocities: expected {n}x{n}")
+    if b.shape != (n,):
+        raise vehicle.error(("b",), f"expected {n} numbers (one per velocity), got {b.size}")
+    roll = "p" in vel
+    G = d["G"]
+    if G is not None and not roll:
+        raise vehicle.error(("G",), "a roll restoring column needs the roll rate 'p' among the velocities")
+    if G is not None and G.shape != (n,):
+        raise vehicle.error(("G",), f"expected {n} numbers (one per velocity), got {G.size}")
+    G = np.zeros(n) if G is None else G * k
+    sign = d["rudder"]["sign"]
+    if sign not in (-1.0, 1.0):
+        raise vehicle.error(("rudder", "sign"), f"must be +1 or -1, got {sign:g}")
+    if abs(np.linalg.det(M)) <= 1e-12 * max(np.abs(M).max(), 1e-300) ** n:
+        raise vehicle.error(("M",), "is singular")
+
+    S = np.diag([U if name == "v" else U / L for name in vel])
+    Minv = np.linalg.inv(M)
+    A_nu = -(U / L) * S @ Minv @ N @ np.linalg.inv(S)
+    a_phi = -(U / L) * S @ Minv @ G
+    b_nu = (U / L) * S @ Minv @ b * sign
+
+    names = list(vel) + (["phi"] if roll else []) + ["psi"]
+    size = len(names)
+    A = np.zeros((size, size))
+    B = np.zeros((size, 1))
+    A[:n, :n] = A_nu
+    B[:n, 0] = b_nu
+    if roll:
+        iphi = names.index("phi")
+        A[:n, iphi] = a_phi
+        A[iphi, vel.index("p")] = 1.0
+    A[names.index("psi"), vel.index("r")] = 1.0  # small-angle ψ' = r cos φ
+
+    states = tuple(_SIGNALS[v] for v in vel)
+    if roll:
+        states += (Signal("phi", "rad", description="roll angle"),)
+    states += (Signal("psi", "rad", role="integrator", description="heading"),)
+    inputs = (Signal("delta", "rad", role="control",
+                     description="rudder angle, + turns to starboard (heading increases)"),)
+    sys = control.ss(A, B, np.eye(size), np.zeros((size, 1)), states=names, inputs=["delta"],
+                     outputs=names, name=vehicle.name)
+    return Model.from_state_space(
+        vehicle.name, KIND, sys, states, inputs, outputs=states,
+        condition={"L (m)": L, "U (m/s)": U},
+        parameters={"L_m": L, "U0_mps": U, "rudder_input": "delta",
+                    "prime": {"velocities": tuple(vel), "M": M, "N": N, "b": b * sign, "G": G}},
+    )

@@ -1,0 +1,177 @@
+"""`fossen nomoto`: table text, JSON document, nomoto.csv and nomoto_fit.png."""
+
+from __future__ import annotations
+
+from fossen_cli.analysis.nomoto import NomotoResult
+from fossen_cli.output.files import csv_bytes, figure_png_bytes
+from fossen_cli.output.jsonout import jsonable
+from fossen_cli.output.table import format_table
+from fossen_cli.units import deg
+
+__all__ = ["nomoto_text", "nomoto_json", "nomoto_csv", "nomoto_png", "CSV_COLUMNS"]
+
+CSV_COLUMNS = ("rudder_deg", "t_s", "r_sim_deg_s", "r_fit_deg_s", "residual_deg_s",
+               "r_nomoto2_deg_s", "r_nomoto1_deg_s")
+
+
+def _g(value: float | None, spec: str = ".4g") -> str:
+    return "–" if value is None else format(value, spec)
+
+
+def _pole_text(z: complex) -> str:
+    if abs(z.imag) > 0:
+        return f"{z.real:.5g} ± {abs(z.imag):.5g}j"
+    return f"{z.real:.5g}"
+
+
+def _difference_text(result: NomotoResult, fit) -> str:
+    diff = result.K_difference_percent(fit)
+    word = "lower" if diff < 0 else "higher"
+    return f"{abs(diff):.1f} % {word}"
+
+
+def nomoto_text(result: NomotoResult) -> str:
+    """The terminal report."""
+    c = result.constants
+    head = f"{result.vehicle} ({result.kind})"
+    cond = []
+    if result.speed_mps is not None:
+        cond.append(f"U = {result.speed_mps:.5g} m/s")
+    if result.L_m is not None:
+        cond.append(f"L = {result.L_m:.5g} m")
+    out = [head + (", " + ", ".join(cond) if cond else ""), f"linear model: {result.origin}", ""]
+    out.append("Nomoto models of r/δ")
+    if c.order == 2:
+        out.append(f"  2nd order: K = {c.K:.4g} 1/s, T1 = {c.T1:.5g} s, T2 = {c.T2:.4g} s, "
+                   f"T3 = {c.T3:.4g} s")
+        out.append(f"  1st order: K = {c.K:.4g} 1/s, T = T1 + T2 − T3 = {c.T:.5g} s")
+    else:
+        out.append(f"  1st order: K = {c.K:.4g} 1/s, T = {c.T:.5g} s")
+    nd = result.nondimensional
+    if nd is not None:
+        extra = f", T1' = {nd['T1']:.4g}, T2' = {nd['T2']:.4g}, T3' = {nd['T3']:.4g}" if c.order == 2 else ""
+        out.append(f"  non-dimensional: K' = (L/U)K = {nd['K']:.4g}, T' = (U/L)T = {nd['T']:.4g}{extra}")
+    if result.coupled_K is not None:
+        out.append(f"  coupled r/δ with roll (exact at low frequency): K = {result.coupled_K:.4g} 1/s, "
+                   f"T = {result.coupled_T:.5g} s")
+    words = "course stable" if result.course_stable else "course unstable"
+    crit = ("" if result.stability_criterion is None else
+            f" (C = {result.stability_criterion:.4g} {'>' if result.stability_criterion > 0 else '≤'} 0)")
+    out.append("")
+    out.append(f"course stability: {words}{crit}")
+    out.append("  poles (1/s): " + ", ".join(_pole_text(z) for z in result.poles))
+    if result.pivot_x_m is not None:
+        frac = "" if result.pivot_x_over_L is None else f" = {result.pivot_x_over_L:.4f} L"
+        side = "forward of" if result.pivot_x_m >= 0 else "aft of"
+        out.append(f"pivot point: x_p = {result.pivot_x_m:.4g} m{frac} {side} the reference point of v "
+                   "(steady turn, x_p = −v/r)")
+    if result.step_fits:
+        out.append("")
+        sym = "" if result.symmetric else " (hull asymmetric: both directions)"
+        out.append(f"step-response fit r(t) = Kδ(1 − e^(−t/T)) over {result.duration_s:g} s{sym}")
+        rows = [[f"{f.rudder_deg:+g}", f"{f.K:.4g}", f"{f.T:.4g}", f"{f.rms_deg_s:.3g}",
+                 _g(f.steady_yaw_rate_deg_s), f"{f.fit_steady_yaw_rate_deg_s:.4g}",
+                 _difference_text(result, f)] for f in result.step_fits]
+        out.append(format_table(["rudder (deg)", "K (1/s)", "T (s)", "RMS (deg/s)", "steady r (deg/s)",
+                                 "Kδ (deg/s)", "K vs linear"], rows, right=[True] * 7))
+        out.append(f"  the fitted K of this nonlinear model differs from the linear K = {c.K:.4g} 1/s: "
+                   + "; ".join(f"{f.rudder_deg:+g} deg: {_difference_text(result, f)}"
+                               for f in result.step_fits)
+                   + " (nonlinear hull forces and speed loss in the turn)")
+    return "\n".join(out)
+
+
+def nomoto_json(result: NomotoResult) -> dict:
+    """The ``fossen nomoto --json`` document (keys documented in the README)."""
+    c = result.constants
+    return jsonable({
+        "vehicle": result.vehicle,
+        "kind": result.kind,
+        "origin": result.origin,
+        "speed_mps": result.speed_mps,
+        "L_m": result.L_m,
+        "order": c.order,
+        "second_order": {"K": c.K, "T1": c.T1, "T2": c.T2, "T3": c.T3},
+        "first_order": {"K": c.K, "T": c.T},
+        "nondimensional": result.nondimensional,
+        "coupled": (None if result.coupled_K is None else
+                    {"K": result.coupled_K, "T": result.coupled_T}),
+        "course_stable": result.course_stable,
+        "stability_criterion": result.stability_criterion,
+        "poles": list(result.poles),
+        "pivot_point": (None if result.pivot_x_m is None else
+                        {"x_m": result.pivot_x_m, "x_over_L": result.pivot_x_over_L}),
+        "symmetric": result.symmetric,
+        "step_fits": [
+            {"rudder_deg": f.rudder_deg, "K": f.K, "T": f.T, "rms_deg_s": f.rms_deg_s,
+             "steady_yaw_rate_deg_s": f.steady_yaw_rate_deg_s,
+             "fit_steady_yaw_rate_deg_s": f.fit_steady_yaw_rate_deg_s,
+             "K_linear": c.K, "K_difference_percent": result.K_difference_percent(f),
+             "duration_s": f.duration_s}
+            for f in result.step_fits
+        ],
+    })
+
+
+def nomoto_csv(result: NomotoResult) -> bytes:
+    """``nomoto.csv``: per rudder step and time the simulated, fitted and linear yaw rates."""
+    rows = []
+    fits = {f.rudder_deg: f for f in result.step_fits}
+    for step in result.linear_steps:
+        fit = fits.get(step.rudder_deg)
+        for k, t in enumerate(step.t):
+            if fit is not None:
+                sim, rf = float(deg(fit.r[k])), float(deg(fit.r_fit[k]))
+                rows.append([step.rudder_deg, float(t), sim, rf, sim - rf,
+                             float(deg(step.r_second[k])), float(deg(step.r_first[k]))])
+            else:
+                rows.append([step.rudder_deg, float(t), None, None, None,
+                             float(deg(step.r_second[k])), float(deg(step.r_first[k]))])
+    return csv_bytes(CSV_COLUMNS, rows)
+
+
+def nomoto_png(result: NomotoResult) -> bytes:
+    """Yaw-rate step response with the fitted and linear models, and the fit residual."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fitted = bool(result.step_fits)
+    fig, axes = plt.subplots(2 if fitted else 1, 1, figsize=(8.0, 7.0 if fitted else 4.5),
+                             sharex=True, squeeze=False)
+    ax = axes[0, 0]
+    fits = {f.rudder_deg: f for f in result.step_fits}
+    for k, step in enumerate(result.linear_steps):
+        color = f"C{k}"
+        fit = fits.get(step.rudder_deg)
+        label = f"δ = {step.rudder_deg:+g} deg"
+        if fit is not None:
+            ax.plot(fit.t, deg(fit.r), color=color, lw=2.0, label=f"{label}: simulated")
+            ax.plot(fit.t, deg(fit.r_fit), color=color, lw=1.2, ls="--",
+                    label=f"{label}: fit K = {fit.K:.4g} 1/s, T = {fit.T:.4g} s")
+            ax.plot(step.t, deg(step.r_first), color=color, lw=0.8, ls=":",
+                    label=f"{label}: linear 1st order K = {result.constants.K:.4g} 1/s")
+        else:
+            if result.constants.order == 2:
+                ax.plot(step.t, deg(step.r_second), color=color, lw=2.0, label=f"{label}: 2nd order")
+            ax.plot(step.t, deg(step.r_first), color=color, lw=1.2, ls="--", label=f"{label}: 1st order")
+    ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_ylabel("yaw rate r (deg/s)")
+    what = "step-response fit" if fitted else "Nomoto step response"
+    ax.set_title(f"{result.vehicle}: {what}, rudder step {result.step_deg:g} deg")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    if fitted:
+        res = axes[1, 0]
+        for k, f in enumerate(result.step_fits):
+            res.plot(f.t, deg(f.r - f.r_fit), color=f"C{k}",
+                     label=f"δ = {f.rudder_deg:+g} deg, RMS {f.rms_deg_s:.3g} deg/s")
+        res.axhline(0.0, color="0.5", lw=0.6)
+        res.set_ylabel("residual r − r_fit (deg/s)")
+        res.set_title("fit residual")
+        res.grid(True, alpha=0.3)
+        res.legend(fontsize=7, loc="best")
+    axes[-1, 0].set_xlabel("time t (s)")
+    fig.tight_layout()
+    return figure_png_bytes(fig)

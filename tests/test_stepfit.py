@@ -1,0 +1,120 @@
+"""Step-response fit r(t) = Kδ(1 − e^(−t/T)) of nonlinear models (nomoto.md, reference method)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fossen_cli.analysis.nomoto import nomoto
+from fossen_cli.factory import load_model
+from fossen_cli.maneuvers.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def mariner():
+    model = load_model("mariner")
+    return model, nomoto(model)
+
+
+def test_mariner_hull_is_asymmetric_so_both_directions_are_fitted(mariner):
+    _, r = mariner
+    assert r.symmetric is False  # Y0, N0 terms: the hull yaws with zero rudder
+    assert [f.rudder_deg for f in r.step_fits] == [5.0, -5.0]
+
+
+def test_mariner_fitted_step_model_reproduces_simulated_yaw_rate_to_its_rms(mariner):
+    model, r = mariner
+    t = np.arange(0.0, 200.0 + 1e-9, 0.5)
+    for fit in r.step_fits:
+        delta = math.radians(fit.rudder_deg)
+        run = simulate(model, lambda tt, x, d=delta: np.array([d]), (0.0, 200.0), t_eval=t)
+        yaw = run.state("r")
+        model_rate = fit.K * delta * (1 - np.exp(-t / fit.T))
+        rms = math.degrees(float(np.sqrt(np.mean((yaw - model_rate) ** 2))))
+        assert rms == pytest.approx(fit.rms_deg_s, rel=0.02)
+        # and the fit is a good description: residual a few % of the turning rate
+        assert fit.rms_deg_s < 0.05 * math.degrees(np.max(np.abs(yaw)))
+
+
+def test_mariner_fitted_gain_is_below_the_linear_gain_and_reported_as_such(mariner):
+    _, r = mariner
+    for fit in r.step_fits:
+        assert 0 < fit.K < r.constants.K
+        assert r.K_difference_percent(fit) == pytest.approx(100 * (fit.K / r.constants.K - 1), rel=1e-12)
+        # steady turning of the nonlinear hull: same sign as the rudder, slower than linear
+        assert np.sign(fit.steady_yaw_rate_deg_s) == np.sign(fit.rudder_deg)
+        assert abs(fit.steady_yaw_rate_deg_s) < abs(r.constants.K * fit.rudder_deg)
+
+
+def _norrbin(write_vehicle, n3: float, n2: float = 0.0, n0: float = 0.0, angle: str = "rad",
+             name: str = "norrbin.yaml"):
+    return write_vehicle(f"""
+        name: norrbin_test
+        kind: nomoto
+        description: 1st-order Nomoto model with Norrbin's cubic term
+        source: written by the test
+        units: {{angle: {angle}}}
+        main: {{L: 100.0, U: 5.0}}
+        nomoto: {{K: 0.1, T: 30.0}}
+        norrbin: {{n3: {n3:.12e}, n2: {n2:.12e}, n1: 1.0, n0: {n0:.12e}}}
+        """, name=name)
+
+
+def test_fit_recovers_k_and_t_of_a_nearly_linear_norrbin_model(write_vehicle):
+    r = nomoto(load_model(_norrbin(write_vehicle, n3=1e-9)), step_deg=2.0, duration_s=300.0)
+    (fit,) = r.step_fits  # symmetric H_N: one direction
+    assert fit.K == pytest.approx(0.1, rel=1e-4)
+    assert fit.T == pytest.approx(30.0, rel=1e-4)
+    assert fit.rms_deg_s < 1e-5
+
+
+def test_norrbin_steady_yaw_rate_solves_the_maneuvering_characteristic(write_vehicle):
+    # seed 7.2.3: steady state H_N(r) = K δ, with H_N = n3 r³ + r
+    n3, K, delta = 400.0, 0.1, math.radians(5.0)
+    r = nomoto(load_model(_norrbin(write_vehicle, n3=n3)))
+    roots = np.roots([n3, 0.0, 1.0, -K * delta])
+    expected = float(roots[np.argmin(np.abs(roots.imag))].real)
+    (fit,) = r.step_fits
+    assert fit.steady_yaw_rate_deg_s == pytest.approx(math.degrees(expected), rel=1e-4)
+    assert fit.K < 0.1  # the cubic damping lowers the fitted gain
+    assert r.constants.K == pytest.approx(0.1, rel=1e-12)  # linear part at r = 0
+
+
+def test_norrbin_coefficients_in_degrees_are_converted(write_vehicle):
+    k = math.pi / 180
+    rad = nomoto(load_model(_norrbin(write_vehicle, n3=400.0, n0=1e-4)))
+    deg = nomoto(load_model(_norrbin(write_vehicle, n3=400.0 * k * k, n0=1e-4 / k, angle="deg",
+                                     name="deg.yaml")))
+    for a, b in zip(rad.step_fits, deg.step_fits):
+        assert b.steady_yaw_rate_deg_s == pytest.approx(a.steady_yaw_rate_deg_s, rel=1e-6)
+
+
+def test_asymmetric_norrbin_term_fits_both_directions(write_vehicle):
+    r = nomoto(load_model(_norrbin(write_vehicle, n3=400.0, n2=5.0)))
+    assert r.symmetric is False
+    (up, down) = r.step_fits
+    assert up.rudder_deg == 5.0 and down.rudder_deg == -5.0
+    assert abs(up.steady_yaw_rate_deg_s) != pytest.approx(abs(down.steady_yaw_rate_deg_s), rel=1e-3)
+
+
+def test_bech_steady_yaw_rate_solves_the_reverse_spiral_characteristic(write_vehicle):
+    # seed 7.2.3: steady state H_B(r) = δ with H_B = b3 r³ + r/K (b1 defaults to 1/K)
+    K, b3, delta = 0.185, 2.0e4, math.radians(5.0)
+    path = write_vehicle(f"""
+        name: bech_test
+        kind: nomoto
+        description: 2nd-order Nomoto model with Bech's cubic term
+        source: written by the test
+        nomoto: {{K: {K}, T1: 118.0, T2: 7.8, T3: 18.5}}
+        bech: {{b3: {b3:.6e}}}
+        """)
+    r = nomoto(load_model(path))
+    roots = np.roots([b3, 0.0, 1.0 / K, -delta])
+    expected = float(roots[np.argmin(np.abs(roots.imag))].real)
+    (fit,) = r.step_fits
+    assert fit.steady_yaw_rate_deg_s == pytest.approx(math.degrees(expected), rel=1e-4)
+    # the linear part at r = 0 is the file's 2nd-order model
+    assert (r.constants.K, r.constants.T1, r.constants.T2, r.constants.T3) == pytest.approx(
+        (K, 118.0, 7.8, 18.5), rel=1e-9)
