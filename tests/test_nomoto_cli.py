@@ -146,3 +146,23 @@ def test_bad_nomoto_file_is_one_line_with_file_and_line(cli, write_vehicle):
 def test_speed_option_is_refused_by_nomoto_vehicles(cli):
     res = cli("nomoto", "cargo_ship_nomoto", "--speed", "5")
     assert res.exit_code == 2 and "does not take --speed" in res.stderr
+
+
+def test_complex_sway_yaw_poles_exit_3_for_nomoto_but_bode_still_draws(cli, write_vehicle):
+    path = write_vehicle("""
+        name: oscillating
+        kind: ship-linear
+        description: sway-yaw model with complex poles
+        source: written by the test
+        main: {L: 100.0, U0: 5.0}
+        velocities: [v, r]
+        M: [[1.0, 0.0], [0.0, 1.0]]
+        N: [[0.1, 1.0], [-1.0, 0.1]]
+        b: [0.1, -0.05]
+        """)
+    res = cli("nomoto", path)
+    assert res.exit_code == 3
+    assert res.stderr.strip() == ("fossen: oscillating: r/δ has complex poles -0.005+0.05j, "
+                                  "-0.005-0.05j: no real Nomoto time constants T1, T2")
+    doc = json.loads(cli("bode", path, "--json").stdout)
+    assert {r["model"] for r in doc["responses"]} == {"linear", "nomoto-1st-order"}

@@ -118,3 +118,14 @@ def test_bech_steady_yaw_rate_solves_the_reverse_spiral_characteristic(write_veh
     # the linear part at r = 0 is the file's 2nd-order model
     assert (r.constants.K, r.constants.T1, r.constants.T2, r.constants.T3) == pytest.approx(
         (K, 118.0, 7.8, 18.5), rel=1e-9)
+
+
+def test_nonlinear_ship_is_fitted_even_when_its_kind_stores_a_linearization():
+    # a nonlinear kind may keep its linearization in model.linear; it stays nonlinear
+    from fossen_cli.analysis.jacobian import linearize_at
+
+    model = load_model("mariner")
+    model.linear = linearize_at(model)
+    r = nomoto(model)
+    assert len(r.step_fits) == 2
+    assert r.constants.K == pytest.approx(0.185, abs=0.0005)

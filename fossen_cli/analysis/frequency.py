@@ -27,9 +27,9 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from fossen_cli.analysis.nomoto import NomotoConstants, nomoto_from_state_space
+from fossen_cli.analysis.nomoto import NomotoConstants, low_frequency_gain_and_time, nomoto_from_state_space
 from fossen_cli.analysis.steering import is_ship, steering_model
-from fossen_cli.errors import InputError
+from fossen_cli.errors import InputError, NumericalError
 from fossen_cli.models.base import Model, Signal
 
 __all__ = ["FrequencyResponse", "BodeResult", "bode", "SHIP_BAND", "POINTS"]
@@ -115,10 +115,18 @@ def _systems(model: Model):
         rudder = sm.rudder.name
         sources = [_siso_all("linear", sm.ss(), [rudder], names)]
         A2, b2 = sm.sway_yaw()
-        c = nomoto_from_state_space(A2, b2, 1)
         psi = sm.states[sm.index("psi")].name
         r = sm.states[sm.index("r")].name
-        extra = _nomoto_sources(c, rudder, "nomoto-2nd-order" if sm.has_roll else None)
+        # the 1st-order model from the low-frequency moments of the sway–yaw r/δ (K, T1 + T2 − T3),
+        # defined even where the sway–yaw poles are complex and T1, T2 are not
+        K, T = low_frequency_gain_and_time(A2, b2, 1)
+        extra = _nomoto_sources(NomotoConstants(K, T, 0.0, 0.0, order=1), rudder, None)
+        if sm.has_roll:
+            try:
+                c = nomoto_from_state_space(A2, b2, 1)
+                extra = _nomoto_sources(c, rudder, "nomoto-2nd-order")
+            except NumericalError:
+                pass
         for src in extra:  # name the outputs as the ship model does
             src.pairs = {(i, r if o == "r" else psi): g for (i, o), g in src.pairs.items()}
         sources += extra

@@ -29,7 +29,7 @@ import control
 import numpy as np
 
 from fossen_cli.analysis.steering import SteeringModel, is_ship, steering_model
-from fossen_cli.analysis.stepfit import FIT_SAMPLE_S, StepFit, is_symmetric, step_fit
+from fossen_cli.analysis.stepfit import FIT_SAMPLE_S, StepFit, is_nonlinear, is_symmetric, step_fit
 from fossen_cli.errors import InputError, NumericalError
 from fossen_cli.models.base import Model
 from fossen_cli.units import rad
@@ -245,6 +245,15 @@ def nomoto(model: Model, step_deg: float = 5.0, duration_s: float = 200.0) -> No
     """
     if not math.isfinite(step_deg) or step_deg == 0:
         raise InputError(f"--step must be a non-zero number of degrees, got {step_deg:g}")
+    try:
+        return _nomoto(model, step_deg, duration_s)
+    except NumericalError as exc:
+        if str(exc).startswith(f"{model.name}:"):
+            raise
+        raise NumericalError(f"{model.name}: {exc}") from None
+
+
+def _nomoto(model: Model, step_deg: float, duration_s: float) -> NomotoResult:
     params = model.parameters
     L, U = params.get("L_m"), params.get("U0_mps")
     coupled_K = coupled_T = None
@@ -277,7 +286,7 @@ def nomoto(model: Model, step_deg: float = 5.0, duration_s: float = 200.0) -> No
         raise InputError(f"{model.name}: kind '{model.kind}' is not a ship or Nomoto model "
                          "(needs sway v, yaw rate r and a rudder)")
     poles = tuple(sorted(poles, key=lambda z: (abs(z), z.imag)))
-    nonlinear = model.linear is None or bool(params.get("nonlinear"))
+    nonlinear = is_nonlinear(model)
     symmetric, fits = (None, ())
     if nonlinear:
         symmetric, fits = _fits(model, step_deg, duration_s, constants.T)

@@ -16,12 +16,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import OptimizeWarning, curve_fit
 
+from fossen_cli.analysis.jacobian import jacobians
 from fossen_cli.errors import InputError, NumericalError
 from fossen_cli.maneuvers.simulate import simulate
 from fossen_cli.models.base import Model
 from fossen_cli.units import deg, rad
 
-__all__ = ["StepFit", "step_fit", "first_order_step", "is_symmetric", "FIT_SAMPLE_S"]
+__all__ = ["StepFit", "step_fit", "first_order_step", "is_symmetric", "is_nonlinear", "FIT_SAMPLE_S"]
 
 #: sampling interval of the fitted yaw rate (s)
 FIT_SAMPLE_S = 0.5
@@ -83,6 +84,44 @@ def _rudder_input(model: Model) -> int:
     return model.input_names.index(name)
 
 
+def _lateral_probe(model: Model, flipped: set) -> tuple[np.ndarray, np.ndarray]:
+    """A state and input near the operating point with typical lateral motion."""
+    U = model.parameters.get("U0_mps") or 1.0
+    L = model.parameters.get("L_m") or 1.0
+    typical = {"v": 0.05 * U, "r": 0.05 * U / L, "p": 0.01, "phi": 0.02, "psi": 0.3, "y": 10.0,
+               "delta": 0.05, "beta": 0.02}
+    x1 = np.array(model.x0, dtype=float)
+    u1 = np.array(model.u0, dtype=float)
+    for i, s in enumerate(model.states):
+        if s.meaning in flipped or s.name in flipped:
+            x1[i] += typical.get(s.meaning, 0.05)
+    for j, s in enumerate(model.inputs):
+        if s.meaning in flipped or s.name in flipped:
+            u1[j] += 0.05
+    return x1, u1
+
+
+def _flipped(model: Model) -> set:
+    flipped = set(model.parameters.get("mirrored", ())) | _MIRRORED
+    return flipped | {model.parameters.get("rudder_state"), model.parameters.get("rudder_input")}
+
+
+def is_nonlinear(model: Model, rtol: float = 1e-9) -> bool:
+    """Whether the model's dynamics are nonlinear (so that a step fit means something).
+
+    A kind may say so in ``parameters["nonlinear"]``; otherwise the right-hand side is
+    compared with its Jacobian prediction at a state with typical lateral motion.
+    """
+    if "nonlinear" in model.parameters:
+        return bool(model.parameters["nonlinear"])
+    x0, u0 = np.array(model.x0, dtype=float), np.array(model.u0, dtype=float)
+    A, B = jacobians(model.f, x0, u0)
+    x1, u1 = _lateral_probe(model, _flipped(model))
+    f0, f1 = model.f(0.0, x0, u0), model.f(0.0, x1, u1)
+    predicted = f0 + A @ (x1 - x0) + B @ (u1 - u0)
+    return bool(np.any(np.abs(f1 - predicted) > rtol * (np.abs(f1 - f0) + 1e-300) + 1e-12 * np.abs(f1)))
+
+
 def is_symmetric(model: Model, rtol: float = 1e-9) -> bool:
     """Whether the dynamics are mirror-symmetric about the centre plane.
 
@@ -91,22 +130,10 @@ def is_symmetric(model: Model, rtol: float = 1e-9) -> bool:
     f(Mx, Mu) = M f(x, u). Checked at the operating point and at one state with lateral
     motion; a hull with asymmetry terms (e.g. propeller-induced Y0, N0) fails at the first.
     """
-    flipped = set(model.parameters.get("mirrored", ())) | _MIRRORED
-    flipped |= {model.parameters.get("rudder_state"), model.parameters.get("rudder_input")}
+    flipped = _flipped(model)
     mx = np.array([-1.0 if (s.meaning in flipped or s.name in flipped) else 1.0 for s in model.states])
     mu = np.array([-1.0 if (s.meaning in flipped or s.name in flipped) else 1.0 for s in model.inputs])
-    U = model.parameters.get("U0_mps") or 1.0
-    L = model.parameters.get("L_m") or 1.0
-    typical = {"v": 0.05 * U, "r": 0.05 * U / L, "p": 0.01, "phi": 0.02, "psi": 0.3, "y": 10.0,
-               "delta": 0.05, "beta": 0.02}
-    x1 = np.array(model.x0, dtype=float)
-    u1 = np.array(model.u0, dtype=float)
-    for i, s in enumerate(model.states):
-        if mx[i] < 0:
-            x1[i] += typical.get(s.meaning, 0.05)
-    for j in range(len(u1)):
-        if mu[j] < 0:
-            u1[j] += 0.05
+    x1, u1 = _lateral_probe(model, flipped)
     for x, u in ((np.array(model.x0, dtype=float), np.array(model.u0, dtype=float)), (x1, u1)):
         f = model.f(0.0, x, u)
         g = model.f(0.0, mx * x, mu * u)
