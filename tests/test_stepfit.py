@@ -129,3 +129,25 @@ def test_nonlinear_ship_is_fitted_even_when_its_kind_stores_a_linearization():
     r = nomoto(model)
     assert len(r.step_fits) == 2
     assert r.constants.K == pytest.approx(0.185, abs=0.0005)
+
+
+def test_norrbin_course_unstable_ship_linearizes_to_negative_k_and_t(write_vehicle):
+    # Norrbin's unstable ship: H_N = n3 r³ − r. Linear part at r = 0: T r' − r = K δ, i.e.
+    # r/δ = (−K)/(1 + (−T) s): K_lin = −K, T_lin = −T (the signs of the seed's tanker); the
+    # nonlinear turn settles on the stable branch of n3 r³ − r = K δ (the spiral's outer branch).
+    path = write_vehicle("""
+        name: unstable_norrbin
+        kind: nomoto
+        description: course-unstable 1st-order model with Norrbin's cubic term
+        source: written by the test
+        nomoto: {K: 0.1, T: 30.0}
+        norrbin: {n3: 400.0, n1: -1.0}
+        """)
+    r = nomoto(load_model(path))
+    assert r.constants.K == pytest.approx(-0.1, rel=1e-12)
+    assert r.constants.T == pytest.approx(-30.0, rel=1e-12)
+    assert not r.course_stable
+    roots = np.roots([400.0, 0.0, -1.0, -0.1 * math.radians(5.0)])
+    outer = max(z.real for z in roots if abs(z.imag) < 1e-12)
+    (fit,) = r.step_fits
+    assert fit.steady_yaw_rate_deg_s == pytest.approx(math.degrees(outer), rel=1e-4)

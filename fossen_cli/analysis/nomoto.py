@@ -245,6 +245,8 @@ def nomoto(model: Model, step_deg: float = 5.0, duration_s: float = 200.0) -> No
     """
     if not math.isfinite(step_deg) or step_deg == 0:
         raise InputError(f"--step must be a non-zero number of degrees, got {step_deg:g}")
+    if not (math.isfinite(duration_s) and duration_s > 0):
+        raise InputError(f"--duration must be a positive number of seconds, got {duration_s:g}")
     try:
         return _nomoto(model, step_deg, duration_s)
     except NumericalError as exc:
