@@ -33,7 +33,7 @@ def test_mariner_fitted_step_model_reproduces_simulated_yaw_rate_to_its_rms(mari
         yaw = run.state("r")
         model_rate = fit.K * delta * (1 - np.exp(-t / fit.T))
         rms = math.degrees(float(np.sqrt(np.mean((yaw - model_rate) ** 2))))
-        assert rms == pytest.approx(fit.rms_deg_s, rel=0.02)
+        assert rms == pytest.approx(fit.rms_deg_s, rel=1e-3)
         # and the fit is a good description: residual a few % of the turning rate
         assert fit.rms_deg_s < 0.05 * math.degrees(np.max(np.abs(yaw)))
 
