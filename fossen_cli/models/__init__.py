@@ -18,6 +18,8 @@ KIND_MODULES = {
     "ship-abkowitz": "fossen_cli.models.abkowitz",
     "aircraft-6dof": "fossen_cli.models.aircraft_6dof",
     "satellite": "fossen_cli.models.satellite",
+    "nomoto": "fossen_cli.models.nomoto",
+    "ship-linear": "fossen_cli.models.ship_linear",
 }
 
 
