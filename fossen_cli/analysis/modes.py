@@ -28,6 +28,11 @@ The naming rule (one place, documented in the README)
    rigid-body mode carried mostly (> 50 %) by them is ``attitude-x``, ``-y`` or ``-z``
    after the body axis with the largest participation; a real root there is the
    (overdamped) split of that axis's oscillation and says so in its note.
+8. Ships (models whose ``parameters["domain"]`` is ``"ship"``) replace rules 3-5: an
+   oscillation carried mostly by roll (p, phi) is ``roll``; a real root carried mostly by
+   surge speed is ``surge``; of the remaining real roots the slowest is ``yaw`` (the
+   course-keeping pole -1/T1 of Nomoto's model; positive: course unstable) and the next
+   ``sway`` (-1/T2). An oscillatory sway-yaw pair is ``unidentified`` (no real T1, T2).
 """
 
 from __future__ import annotations
@@ -45,7 +50,7 @@ __all__ = ["Mode", "SubsystemModes", "ModesResult", "modes", "subsystem_modes", 
 
 MODE_NAMES = ("phugoid", "short-period", "roll", "spiral", "dutch-roll", "actuator", "filter",
               "integrator", "unidentified", "tuck", "third-oscillatory", "attitude-x", "attitude-y",
-              "attitude-z")
+              "attitude-z", "yaw", "sway", "surge")
 
 _LON = {"u", "V", "alpha", "w", "q", "theta", "h"}
 _LAT = {"beta", "v", "p", "r", "phi", "psi"}
@@ -231,6 +236,28 @@ def _name_lateral(lat: list[_Raw], sub: LinearSubsystem) -> None:
             m.name, m.note = "unidentified", "lateral root the naming rule does not place"
 
 
+def _name_ship(ship: list[_Raw], sub: LinearSubsystem) -> None:
+    """Rule 8: ship steering modes (sway, yaw, roll, surge)."""
+    for m in ship:
+        if m.oscillatory and _share(m, sub, {"p", "phi"}) > 0.5:
+            m.name = "roll"
+        elif not m.oscillatory and _share(m, sub, {"u", "U"}) > 0.5:
+            m.name, m.note = "surge", "speed (surge) subsidence"
+    steer = sorted((m for m in ship if not m.name), key=lambda m: abs(m.lam))
+    real = [m for m in steer if not m.oscillatory]
+    if real:
+        real[0].name = "yaw"
+        real[0].note = ("course-keeping pole -1/T1: " +
+                        ("course stable" if real[0].lam.real < 0 else "course unstable"))
+    if len(real) > 1:
+        real[1].name, real[1].note = "sway", "sway-yaw pole -1/T2"
+    for m in ship:
+        if not m.name:
+            m.name = "unidentified"
+            m.note = ("oscillatory sway-yaw: no real Nomoto time constants" if m.oscillatory
+                      else "ship root the naming rule does not place")
+
+
 def _attitude_shares(raw: _Raw, sub: LinearSubsystem) -> dict:
     """Participation of each body axis's attitude states (rule 7)."""
     out: dict[str, float] = {}
@@ -241,10 +268,14 @@ def _attitude_shares(raw: _Raw, sub: LinearSubsystem) -> dict:
     return out
 
 
-def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
-    """Modes of one linear subsystem, named by the rule in this module's docstring."""
+def subsystem_modes(sub: LinearSubsystem, domain: str = "aircraft") -> SubsystemModes:
+    """Modes of one linear subsystem, named by the rule in this module's docstring.
+
+    ``domain`` is ``"ship"`` for marine craft (rule 8), anything else for aircraft and
+    spacecraft (rules 3-7).
+    """
     raws, defective = _raw_modes(sub)
-    lon, lat = [], []
+    lon, lat, ship = [], [], []
     for m in raws:
         roles: dict[str, float] = {}
         for s in sub.states:
@@ -255,6 +286,8 @@ def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
             m.name, m.note = "unidentified", "eigenvectors (nearly) defective: not named"
         elif role != "rigid-body" and roles[role] > 0.5:
             m.name = role
+        elif domain == "ship":
+            ship.append(m)
         elif sum(axes.values()) > 0.5:
             axis = max(axes, key=axes.get)
             m.name = f"attitude-{axis}"
@@ -271,6 +304,7 @@ def subsystem_modes(sub: LinearSubsystem) -> SubsystemModes:
                 lat.append(m)
     _name_longitudinal(lon, sub)
     _name_lateral(lat, sub)
+    _name_ship(ship, sub)
     out = []
     for m in raws:
         metrics = mode_metrics(m.lam)
@@ -299,5 +333,6 @@ def modes(model: Model) -> ModesResult:
     >>> round(r.mode("phugoid").wn, 4)
     0.0596
     """
-    subs = tuple(subsystem_modes(s) for s in linear_subsystems(model))
+    domain = model.parameters.get("domain", "aircraft")
+    subs = tuple(subsystem_modes(s, domain) for s in linear_subsystems(model))
     return ModesResult(model.name, model.kind, subs)

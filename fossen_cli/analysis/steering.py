@@ -26,9 +26,9 @@ import numpy as np
 
 from fossen_cli.analysis.jacobian import jacobians
 from fossen_cli.errors import InputError
-from fossen_cli.models.base import Model, Signal
+from fossen_cli.models.base import Model, Signal, Subsystem
 
-__all__ = ["SteeringModel", "steering_model", "is_ship", "LATERAL_QUANTITIES"]
+__all__ = ["SteeringModel", "steering_model", "steering_as_model", "is_ship", "LATERAL_QUANTITIES"]
 
 #: meanings of the states a steering model keeps, in this order (psi last)
 LATERAL_QUANTITIES = ("v", "r", "p", "phi")
@@ -152,3 +152,18 @@ def steering_model(model: Model) -> SteeringModel:
                     description="rudder angle, + turns to starboard")
     return SteeringModel(model.name, model.kind, params.get("L_m"), params.get("U0_mps"), states,
                          rudder, A_out, B_out, origin)
+
+
+def steering_as_model(model: Model) -> Model:
+    """The steering model of a ship wrapped as a linear :class:`Model` (for ``fossen modes``)."""
+    sm = steering_model(model)
+    names = sm.state_names
+    n = len(names)
+    sys = control.ss(sm.A, sm.B, np.eye(n), np.zeros((n, 1)), states=names,
+                     inputs=[sm.rudder.name], outputs=names, name=sm.vehicle)
+    return Model.from_state_space(
+        model.name, model.kind, sys, sm.states, (sm.rudder,), sm.states,
+        subsystems=(Subsystem("steering", tuple(names), (sm.rudder.name,)),),
+        condition={"linear model": sm.origin},
+        parameters={**model.parameters, "domain": "ship"},
+    )

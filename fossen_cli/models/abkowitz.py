@@ -167,6 +167,6 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
     return Model(
         name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
         condition={"L (m)": L, "U0 (m/s)": U0, "rudder": servo.describe()},
-        parameters={"L_m": L, "U0_mps": U0, "servo": servo, "rudder_state": "delta",
+        parameters={"domain": "ship", "L_m": L, "U0_mps": U0, "servo": servo, "rudder_state": "delta",
                     "rudder_input": "delta_c", "speed_state": "u", "speed_is_perturbation": True},
     )

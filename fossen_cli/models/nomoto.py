@@ -161,7 +161,7 @@ def build(vehicle: Vehicle) -> Model:
     return Model(
         name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
         linear=sys, condition=condition,
-        parameters={"L_m": L, "U0_mps": U, "rudder_input": "delta", "nomoto_order": order,
+        parameters={"domain": "ship", "L_m": L, "U0_mps": U, "rudder_input": "delta", "nomoto_order": order,
                     "nomoto_constants": constants, "nonlinear": nonlinear,
                     "mirrored": tuple(names)},  # every state is odd in the rudder
     )

@@ -129,6 +129,6 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
     return Model.from_state_space(
         vehicle.name, KIND, sys, states, inputs, outputs=states,
         condition={"L (m)": L, "U (m/s)": U},
-        parameters={"L_m": L, "U0_mps": U, "rudder_input": "delta",
+        parameters={"domain": "ship", "L_m": L, "U0_mps": U, "rudder_input": "delta",
                     "prime": {"velocities": tuple(vel), "M": M, "N": N, "b": b * sign, "G": G}},
     )
