@@ -50,6 +50,15 @@ def _emit(as_json: bool, doc, text: str) -> None:
     typer.echo(dumps(doc) if as_json else text)
 
 
+def _finish(result, as_json: bool, out: Path | None) -> None:
+    """Write a job's files for --out, then print its JSON document or its text."""
+    from fossen_cli.output.files import write_outputs
+
+    if out is not None:
+        write_outputs(out, result.files)
+    _emit(as_json, result.doc, result.text)
+
+
 def _version(value: bool) -> None:
     if value:
         typer.echo(f"fossen {__version__}")
@@ -113,15 +122,40 @@ def show(vehicle: VehicleArg, as_json: JsonOpt = False) -> None:
 @_reports_errors
 def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None) -> None:
     """Modal analysis: per subsystem one row per mode (wn, zeta, periods, time constants)."""
-    from fossen_cli.analysis.modes import modes as run_modes
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.modes import modes_csv, modes_json, modes_text, poles_png
+    from fossen_cli.jobs import run_job
 
-    result = run_modes(load_model(vehicle))
-    if out is not None:
-        write_outputs(out, {"modes.csv": modes_csv(result), "poles.png": poles_png(result)})
-    _emit(as_json, modes_json(result), modes_text(result) if not as_json else "")
+    _finish(run_job("modes", vehicle, files=out is not None), as_json, out)
+
+
+@app.command()
+@_reports_errors
+def report(
+    batch: Annotated[Path, typer.Argument(help="batch file (YAML): vehicles, analyses, criteria")],
+    out: Annotated[Path, typer.Option("--out", help="report folder (created if needed)")],
+    jobs: Annotated[int | None, typer.Option("--jobs", help="worker processes (default: number of cores)")]
+    = None,
+    scheduler: Annotated[str | None, typer.Option(
+        "--scheduler", help="address of a Dask distributed scheduler to run the cases on")] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Run a batch of vehicles and analyses, judge them (IMO, MIL-F-8785C), write a report.
+
+    Exit status: 0 every criterion met, 1 a criterion failed, 2 bad input (nothing
+    written), 3 a case failed numerically (the report still names it).
+    """
+    from fossen_cli.batch import run_report
+    from fossen_cli.output.progress import progress_bar
+    from fossen_cli.output.report import summary_text, write_report
+
+    result = run_report(batch, jobs=jobs, scheduler=scheduler, progress=progress_bar, out=out)
+    write_report(out, result.files)
+    table = summary_text(result.summary, out)
+    if as_json:
+        typer.echo(table, err=True)
+        _emit(True, result.summary, "")
+    else:
+        typer.echo(table)
+    raise typer.Exit(result.exit_code)
 
 
 def main() -> None:

@@ -12,18 +12,34 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from fossen_cli.criteria.mil import CATEGORIES as MIL_CATEGORIES
+from fossen_cli.criteria.mil import CLASSES as MIL_CLASSES
 from fossen_cli.errors import InputError, VehicleFileError
-from fossen_cli.vehicles.schema import Section, String, check, suggest
+from fossen_cli.vehicles.schema import Integer, Number, Section, String, check, suggest
 from fossen_cli.vehicles.yamlsrc import Located, load_located
 
-__all__ = ["Vehicle", "load_vehicle", "resolve_vehicle_path", "bundled_dir", "bundled_vehicles",
-           "HEADER"]
+__all__ = ["Vehicle", "load_vehicle", "check_vehicle", "resolve_vehicle_path", "bundled_dir",
+           "bundled_vehicles", "HEADER", "VEHICLE_DEFAULTS"]
 
 UNIT_CHOICES = {
     "length": ("m", "ft"),
     "angle": ("rad", "deg"),
     "mass": ("kg", "lb", "slug"),
     "time": ("s",),
+}
+
+#: optional ``defaults:`` of a vehicle file: values a batch report uses when the batch does not
+#: give them (the parameters of the standards a vehicle is judged by). Same names as in a
+#: batch's ``criteria:`` section, so one vocabulary serves both.
+VEHICLE_DEFAULTS = {
+    "mil_class": String(required=False, choices=MIL_CLASSES,
+                        doc="MIL-F-8785C airplane class (I, II, II-C, II-L, III, IV)"),
+    "flight_phase": String(required=False, choices=MIL_CATEGORIES,
+                           doc="MIL-F-8785C flight-phase category (A, B, C)"),
+    "required_level": Integer(required=False, minimum=1, maximum=3,
+                              doc="MIL-F-8785C level the vehicle must achieve (default 1)"),
+    "service_speed": Number(required=False, positive=True,
+                            doc="ship service speed V for the IMO L/V rules (length unit/s)"),
 }
 
 #: fields every vehicle file has, whatever its kind
@@ -41,6 +57,8 @@ HEADER = {
         },
         doc="units the file's numbers are in",
     ),
+    "defaults": Section(required=False, default={}, fields=VEHICLE_DEFAULTS,
+                        doc="defaults for batch reports (criteria parameters)"),
 }
 
 
@@ -65,6 +83,11 @@ class Vehicle:
     @property
     def file(self) -> str:
         return self.src.file
+
+    @property
+    def defaults(self) -> dict:
+        """The file's ``defaults:`` that are set (None entries left out)."""
+        return {k: v for k, v in (self.data.get("defaults") or {}).items() if v is not None}
 
 
 def bundled_dir() -> Path:
@@ -110,11 +133,15 @@ def load_vehicle(name: str | Path) -> Vehicle:
     VehicleFileError
         With file, line, field and problem for any bad input.
     """
-    from fossen_cli.models import kind_module, kinds
-
     path = resolve_vehicle_path(str(name))
     shown = str(name) if Path(str(name)).exists() else str(path)
-    src = load_located(path, shown_as=shown)
+    return check_vehicle(load_located(path, shown_as=shown), path)
+
+
+def check_vehicle(src: Located, path: Path) -> Vehicle:
+    """Validate the data of a read vehicle file (also after a batch changed coefficients)."""
+    from fossen_cli.models import kind_module, kinds
+
     if not isinstance(src.data, dict):
         raise src.error((), "a vehicle file must be a mapping of fields (name, kind, ...)")
     kind_value = src.data.get("kind")

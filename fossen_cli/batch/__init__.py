@@ -1,0 +1,121 @@
+"""Batch reports: a fleet of vehicles and analyses in one command, judged against standards.
+
+:func:`run_report` reads and validates the batch (:mod:`.spec`; any problem is one
+``FILE:LINE: field: problem`` error before anything runs), runs the cases
+(:mod:`.execute`: local process pool or Dask), judges each case's ``--json`` document by
+the batch's criteria (:mod:`fossen_cli.criteria`), and renders every report file to
+bytes (:mod:`fossen_cli.output.report`). Writing them is the caller's last step.
+
+Exit status: 0 every criterion met, 1 a criterion failed, 2 bad input (raised, nothing
+written), 3 some case failed numerically (the report is still written and names it).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from fossen_cli import __version__
+from fossen_cli.batch.execute import CaseOutcome, run_cases
+from fossen_cli.batch.spec import Plan, PlannedCase, load_plan
+from fossen_cli.criteria import CriterionError
+from fossen_cli.criteria.mil import mode_levels
+from fossen_cli.criteria.standards import STANDARDS
+from fossen_cli.errors import InputError
+
+__all__ = ["Report", "run_report", "judge_case", "load_plan", "EXIT_CODES"]
+
+#: summary verdict -> exit status
+EXIT_CODES = {"pass": 0, "fail": 1, "error": 3}
+
+
+@dataclass(frozen=True)
+class Report:
+    """A finished batch: the summary document, every file by relative path, the exit status."""
+
+    summary: dict
+    files: dict[str, bytes]
+    exit_code: int
+    plan: Plan
+
+
+def judge_case(case: PlannedCase, outcome: CaseOutcome) -> dict:
+    """The summary entry of one case: status, result document and criteria rows."""
+    entry = {"id": case.spec.id, "vehicle": case.vehicle, "vehicle_name": case.vehicle_name,
+             "analysis": case.spec.analysis, "parameters": case.parameters,
+             "status": "ok", "error": None, "result": outcome.doc, "criteria": [],
+             "wall_s": round(outcome.wall_s, 6)}
+    if outcome.status != "ok":
+        entry["status"], entry["error"] = "error", outcome.error
+        return entry
+    rows = []
+    try:
+        for key, params in case.criteria:
+            rows += STANDARDS[key].judge(case.spec.analysis, outcome.doc, params)
+    except CriterionError as exc:
+        entry["status"], entry["error"] = "error", str(exc)
+    entry["criteria"] = [r.as_json() for r in rows]
+    levels = mode_levels(rows)
+    if levels:
+        entry["levels"] = levels
+    if entry["status"] == "ok" and any(r.verdict == "fail" for r in rows):
+        entry["status"] = "failed"
+    return entry
+
+
+def _verdict(cases: list[dict]) -> str:
+    if any(c["status"] == "error" for c in cases):
+        return "error"
+    if any(c["status"] == "failed" for c in cases):
+        return "fail"
+    return "pass"
+
+
+def run_report(batch: str | Path, jobs: int | None = None, scheduler: str | None = None,
+               progress: Callable[[int], object] | None = None, out: str | Path | None = None) -> Report:
+    """Validate, run, judge and render a batch.
+
+    Parameters
+    ----------
+    batch : str or Path
+        The batch file.
+    jobs, scheduler
+        See :func:`fossen_cli.batch.execute.run_cases`.
+    progress : callable, optional
+        ``progress(total)`` returns a context manager with ``advance(case_id, status)``.
+    out : str or Path, optional
+        The report folder, checked before anything runs (must be a folder or absent).
+
+    Raises
+    ------
+    InputError
+        Bad batch or vehicle files, options, or input found while running (nothing is
+        rendered or written).
+    """
+    from fossen_cli.output.report import render_report
+
+    if out is not None and Path(out).exists() and not Path(out).is_dir():
+        raise InputError(f"{out}: exists and is not a folder")
+    started = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
+    t0 = time.perf_counter()
+    plan = load_plan(batch)
+    specs = [c.spec for c in plan.cases]
+    if progress is None:
+        outcomes = run_cases(specs, jobs=jobs, scheduler=scheduler)
+    else:
+        with progress(len(specs)) as bar:
+            outcomes = run_cases(specs, jobs=jobs, scheduler=scheduler,
+                                 on_done=lambda spec, o: bar.advance(spec.id, o.status))
+    for case, outcome in zip(plan.cases, outcomes):
+        if outcome.status == "input":
+            raise InputError(f"{case.where}: case {case.spec.id}: {outcome.error}")
+    cases = [judge_case(c, o) for c, o in zip(plan.cases, outcomes)]
+    verdict = _verdict(cases)
+    summary = {"batch": plan.name, "file": plan.file, "tool_version": __version__, "started": started,
+               "wall_s": None, "cases": cases, "verdict": verdict}
+    summary["wall_s"] = round(time.perf_counter() - t0, 3)
+    files = render_report(plan, summary, outcomes)
+    return Report(summary, files, EXIT_CODES[verdict], plan)

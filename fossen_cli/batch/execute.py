@@ -1,0 +1,138 @@
+"""Running planned cases: in this process, on a local process pool, or on a Dask cluster.
+
+Every backend calls the same :func:`run_case` on the same :class:`CaseSpec` and returns
+the outcomes in case order, so the results do not depend on where or in which order the
+cases ran (only their timing does).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+
+from fossen_cli.batch.spec import CaseSpec
+from fossen_cli.errors import FossenError, InputError
+
+__all__ = ["CaseOutcome", "run_case", "run_cases", "default_jobs"]
+
+
+@dataclass(frozen=True)
+class CaseOutcome:
+    """The result of one case.
+
+    ``status`` is ``"ok"``, ``"error"`` (numerical or other failure: the report names it)
+    or ``"input"`` (bad input found only while running: the batch stops with exit 2).
+    """
+
+    index: int
+    status: str
+    error: str | None = None
+    doc: dict | None = None
+    text: str = ""
+    files: dict = field(default_factory=dict)
+    wall_s: float = 0.0
+
+
+def default_jobs() -> int:
+    """Number of cores this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def run_case(spec: CaseSpec) -> CaseOutcome:
+    """Load the vehicle, apply the case's coefficient factors, run the analysis."""
+    from fossen_cli.jobs import run_job
+    from fossen_cli.output.jsonout import jsonable
+    from fossen_cli.vehicles import load_vehicle
+    from fossen_cli.vehicles.coefficients import with_factors
+
+    t0 = time.perf_counter()
+    try:
+        vehicle = with_factors(load_vehicle(spec.vehicle_path), dict(spec.factors))
+        result = run_job(spec.analysis, vehicle, files=True, **spec.options)
+    except InputError as exc:
+        return CaseOutcome(spec.index, "input", str(exc), wall_s=time.perf_counter() - t0)
+    except FossenError as exc:
+        return CaseOutcome(spec.index, "error", str(exc), wall_s=time.perf_counter() - t0)
+    except Exception as exc:  # a bug must not lose the other cases' results
+        return CaseOutcome(spec.index, "error", f"internal error: {type(exc).__name__}: {exc}",
+                           wall_s=time.perf_counter() - t0)
+    # the stored document is exactly what --json prints (plain JSON types, NaN as null)
+    return CaseOutcome(spec.index, "ok", None, jsonable(result.doc), result.text, dict(result.files),
+                       time.perf_counter() - t0)
+
+
+def _serial(specs, on_done):
+    out = []
+    for spec in specs:
+        outcome = run_case(spec)
+        out.append(outcome)
+        on_done(spec, outcome)
+    return out
+
+
+def _pool(specs, jobs, on_done):
+    outcomes: dict[int, CaseOutcome] = {}
+    with ProcessPoolExecutor(max_workers=min(jobs, len(specs))) as pool:
+        futures = {pool.submit(run_case, spec): spec for spec in specs}
+        for fut in as_completed(futures):
+            spec = futures[fut]
+            outcomes[spec.index] = fut.result()
+            on_done(spec, outcomes[spec.index])
+    return [outcomes[s.index] for s in specs]
+
+
+def _dask(specs, address, on_done):
+    try:
+        from dask.distributed import Client
+        from dask.distributed import as_completed as dask_completed
+    except ImportError:
+        raise InputError("--scheduler needs Dask: pip install 'fossen[dask]'") from None
+    try:
+        client = Client(address, timeout="20s", set_as_default=False)
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise InputError(f"--scheduler {address}: cannot connect to the Dask scheduler ({exc})") from None
+    outcomes: dict[int, CaseOutcome] = {}
+    try:
+        keys = [f"fossen-{s.id}-{s.index}" for s in specs]
+        futures = client.map(run_case, list(specs), pure=False, key=keys)
+        by_key = {f.key: s for f, s in zip(futures, specs)}
+        for fut in dask_completed(futures):
+            spec = by_key[fut.key]
+            outcomes[spec.index] = fut.result()
+            on_done(spec, outcomes[spec.index])
+    finally:
+        client.close()
+    return [outcomes[s.index] for s in specs]
+
+
+def run_cases(specs: Sequence[CaseSpec], jobs: int | None = None, scheduler: str | None = None,
+              on_done: Callable[[CaseSpec, CaseOutcome], None] | None = None) -> list[CaseOutcome]:
+    """Run every case; outcomes in the order of ``specs``.
+
+    Parameters
+    ----------
+    jobs : int, optional
+        Worker processes of the local pool (default: the number of cores); 1 runs the
+        cases in this process.
+    scheduler : str, optional
+        Address of a Dask distributed scheduler; the cases run there instead.
+    on_done : callable, optional
+        Called with each spec and its outcome as it finishes (progress display).
+    """
+    on_done = on_done or (lambda spec, outcome: None)
+    if not specs:
+        return []
+    if scheduler:
+        return _dask(specs, scheduler, on_done)
+    jobs = default_jobs() if jobs is None else jobs
+    if jobs < 1:
+        raise InputError(f"--jobs must be at least 1, got {jobs}")
+    if jobs == 1 or len(specs) == 1:
+        return _serial(specs, on_done)
+    return _pool(specs, jobs, on_done)

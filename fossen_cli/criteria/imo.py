@@ -1,0 +1,156 @@
+"""IMO Resolution MSC.137(76) (2002): standards for ship manoeuvrability.
+
+Judged on the documents of ``fossen turn --json`` and ``fossen zigzag --json``:
+
+========================  ==========================================  =========================
+criterion                 document keys used                           applies when
+========================  ==========================================  =========================
+advance                   ``advance_m``, ``L_m``                       turn, |rudder| ≥ 35 deg
+tactical diameter         ``tactical_diameter_m``, ``L_m``             (or the rudder limit
+                                                                       ``max_rudder_deg``)
+initial turning           ``initial_turning_distance_m``, ``L_m``      turn or zigzag with
+                                                                       |rudder| = 10 deg
+10/10 first/second        ``overshoots_deg``, ``L_m``, ``speed_mps``   zigzag 10/10
+overshoot
+20/20 first overshoot     ``overshoots_deg``                           zigzag 20/20
+========================  ==========================================  =========================
+
+``rudder_deg`` and ``check_heading_deg`` say which test a document is. Lengths are
+judged in multiples of L (``value`` = length / L); overshoots in degrees. L and the
+speed V for the L/V rules come from the document (``L_m``, ``speed_mps`` = the approach
+speed of the test) or, when it has none, from the caller (the vehicle's service speed).
+``initial_turning_distance_m`` is the distance travelled along the track from rudder
+execute until the heading has changed by 10 deg with 10 deg rudder.
+"""
+
+from __future__ import annotations
+
+from fossen_cli.criteria import Criterion, CriterionError
+
+__all__ = ["STANDARD", "judge_turn", "judge_zigzag", "overshoot_limits", "MIN_LENGTH_M"]
+
+STANDARD = "IMO MSC.137(76)"
+ADVANCE_MAX_L = 4.5
+TACTICAL_DIAMETER_MAX_L = 5.0
+INITIAL_TURNING_MAX_L = 2.5
+ZIGZAG_20_FIRST_MAX_DEG = 25.0
+MIN_LENGTH_M = 100.0  # the standards apply to ships of L >= 100 m (and all chemical/gas tankers)
+_TOL = 1e-6  # deg: a rudder or check heading within this is "the" test angle
+
+
+def _number(doc: dict, key: str, what: str) -> float:
+    value = doc.get(key)
+    if value is None:
+        raise CriterionError(f"{STANDARD} {what}: the document has no '{key}'")
+    return float(value)
+
+
+def _length(doc: dict, L_m: float | None) -> float:
+    L = doc.get("L_m", L_m)
+    if L is None:
+        raise CriterionError(f"{STANDARD}: the document has no 'L_m' and no ship length was given")
+    return float(L)
+
+
+def _speed(doc: dict, speed_mps: float | None) -> float:
+    V = doc.get("speed_mps", speed_mps)
+    if V is None:
+        raise CriterionError(f"{STANDARD}: the 10/10 zigzag rules need the speed V: the document has no "
+                             "'speed_mps' and the vehicle no defaults.service_speed")
+    if float(V) <= 0:
+        raise CriterionError(f"{STANDARD}: speed must be positive for L/V, got {V}")
+    return float(V)
+
+
+def _note(L: float) -> str | None:
+    if L < MIN_LENGTH_M:
+        return f"the standard applies to ships of L ≥ {MIN_LENGTH_M:g} m; L = {L:.4g} m judged anyway"
+    return None
+
+
+def _max_row(name: str, value: float, limit_value: float, unit: str, what: str, note=None) -> Criterion:
+    margin = limit_value - value
+    return Criterion(STANDARD, name, value, f"≤ {limit_value:g}{unit}{what}", margin,
+                     "pass" if value <= limit_value else "fail", None, None, note)
+
+
+def overshoot_limits(L_over_V: float) -> tuple[float, float]:
+    """10/10 zigzag limits (deg) on the first and second overshoot for L/V in seconds.
+
+    ≤ 10 and ≤ 25 deg if L/V < 10 s; ≤ 20 and ≤ 40 deg if L/V ≥ 30 s; in between
+    5 + ½·L/V and 17.5 + 0.75·L/V deg (continuous at both ends).
+    """
+    if L_over_V < 10.0:
+        return 10.0, 25.0
+    if L_over_V >= 30.0:
+        return 20.0, 40.0
+    return 5.0 + 0.5 * L_over_V, 17.5 + 0.75 * L_over_V
+
+
+def _initial_turning(doc: dict, L: float) -> list[Criterion]:
+    rudder = abs(_number(doc, "rudder_deg", "initial turning"))
+    if abs(rudder - 10.0) > _TOL:
+        return []
+    check = doc.get("check_heading_deg")
+    if check is not None and abs(float(check)) < 10.0 - _TOL:
+        return []  # a zigzag that reverses before 10 deg of heading change
+    d = _number(doc, "initial_turning_distance_m", "initial turning")
+    return [_max_row("initial turning distance", d / L, INITIAL_TURNING_MAX_L, " L",
+                     " (10 deg rudder, until 10 deg heading change)", _note(L))]
+
+
+def judge_turn(doc: dict, L_m: float | None = None) -> list[Criterion]:
+    """Turning ability (35 deg or maximum rudder) and initial turning (10 deg) rows.
+
+    A turn at another rudder angle gets no rows.
+    """
+    L = _length(doc, L_m)
+    rudder = abs(_number(doc, "rudder_deg", "turning"))
+    rows = _initial_turning(doc, L)
+    full = 35.0
+    if doc.get("max_rudder_deg") is not None:
+        full = min(full, abs(float(doc["max_rudder_deg"])))
+    if rudder >= full - _TOL:
+        note = _note(L)
+        rows.append(_max_row("advance", _number(doc, "advance_m", "advance") / L, ADVANCE_MAX_L, " L",
+                             f" ({rudder:g} deg rudder)", note))
+        rows.append(_max_row("tactical diameter",
+                             _number(doc, "tactical_diameter_m", "tactical diameter") / L,
+                             TACTICAL_DIAMETER_MAX_L, " L", f" ({rudder:g} deg rudder)", note))
+    return rows
+
+
+def judge_zigzag(doc: dict, L_m: float | None = None, speed_mps: float | None = None) -> list[Criterion]:
+    """Yaw-checking rows of a 10/10 or 20/20 zigzag (and initial turning for 10 deg rudder).
+
+    Other zigzags get no rows.
+    """
+    rudder = abs(_number(doc, "rudder_deg", "zigzag"))
+    check = abs(_number(doc, "check_heading_deg", "zigzag"))
+    overshoots = doc.get("overshoots_deg")
+    if overshoots is None:
+        raise CriterionError(f"{STANDARD} zigzag: the document has no 'overshoots_deg'")
+
+    def overshoot(k: int, test: str) -> float:
+        if len(overshoots) <= k or overshoots[k] is None:
+            raise CriterionError(f"{STANDARD} {test} zigzag: the document has {len(overshoots)} "
+                                 f"overshoot(s); the criterion needs the {('first', 'second')[k]}")
+        return float(overshoots[k])
+
+    rows: list[Criterion] = []
+    if abs(rudder - 10.0) <= _TOL and abs(check - 10.0) <= _TOL:
+        L = _length(doc, L_m)
+        rows += _initial_turning(doc, L)
+        V = _speed(doc, speed_mps)
+        lv = L / V
+        first, second = overshoot_limits(lv)
+        rule = ("L/V < 10 s" if lv < 10 else "L/V ≥ 30 s" if lv >= 30 else "10 s ≤ L/V < 30 s")
+        note = _note(L)
+        rows.append(_max_row("10/10 zigzag first overshoot", overshoot(0, "10/10"), first, " deg",
+                             f" (L/V = {lv:.4g} s, {rule})", note))
+        rows.append(_max_row("10/10 zigzag second overshoot", overshoot(1, "10/10"), second, " deg",
+                             f" (L/V = {lv:.4g} s, {rule})", note))
+    elif abs(rudder - 20.0) <= _TOL and abs(check - 20.0) <= _TOL:
+        rows.append(_max_row("20/20 zigzag first overshoot", overshoot(0, "20/20"),
+                             ZIGZAG_20_FIRST_MAX_DEG, " deg", ""))
+    return rows

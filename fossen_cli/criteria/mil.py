@@ -1,0 +1,292 @@
+"""MIL-F-8785C (1980) flying-qualities levels from the modes of an aircraft.
+
+The requirement tables are those of ``../shared/reference/criteria.md``. Each mode's
+figure gets the best level whose requirement it meets (1, 2, 3, or 4 for worse than
+Level 3); the verdict is ``pass`` when that level is the required one or better. The
+margin is measured to the boundary of the *required* level, in the unit of the value:
+positive inside, negative outside.
+
+Classes: ``I``, ``II``, ``III``, ``IV``; in category C the class II Dutch roll and roll
+requirements differ between carrier-based (``II-C``) and land-based (``II-L``)
+airplanes, so class II must say which there (in categories A and B, II-C and II-L are
+plain class II). Categories: ``A`` (rapid manoeuvring, precision tracking), ``B``
+(cruise, climb, gradual manoeuvres), ``C`` (take-off, approach, landing).
+
+Modes come from the ``fossen modes --json`` document (``subsystems[].modes[]`` with
+``name``, ``eigenvalues``, ``wn``, ``zeta``, ``time_constant_s``, ``time_to_double_s``,
+``stable``), named by the tool's mode-naming rule.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fossen_cli.criteria import Criterion, CriterionError, worst_level
+
+__all__ = ["STANDARD", "CLASSES", "CATEGORIES", "check_parameters", "judge_modes", "mode_levels"]
+
+STANDARD = "MIL-F-8785C"
+CLASSES = ("I", "II", "II-C", "II-L", "III", "IV")
+CATEGORIES = ("A", "B", "C")
+
+# Short-period damping ratio: per category, (low, high) per level; None = no bound.
+_SHORT_PERIOD = {
+    "A": ((0.35, 1.30), (0.25, 2.00), (0.15, None)),
+    "B": ((0.30, 2.00), (0.20, 2.00), (0.15, None)),
+    "C": ((0.35, 1.30), (0.25, 2.00), (0.15, None)),
+}
+_PHUGOID_ZETA = (0.04, 0.0)      # Level 1, Level 2 minimum damping ratio
+_PHUGOID_T2 = 55.0               # Level 3: minimum time to double amplitude (s)
+
+# Dutch roll minimums (zeta, zeta*wn in rad/s, wn in rad/s) per level; None = no requirement.
+_DR_L23 = ((0.02, 0.05, 0.4), (0.0, None, 0.4))
+_DUTCH_ROLL = {
+    "A-I-IV": ((0.19, 0.35, 1.0),) + _DR_L23,
+    "A-II-III": ((0.19, 0.35, 0.4),) + _DR_L23,
+    "B": ((0.08, 0.15, 0.4),) + _DR_L23,
+    "C-I-IIC-IV": ((0.08, 0.15, 1.0),) + _DR_L23,
+    "C-IIL-III": ((0.08, 0.15, 0.4),) + _DR_L23,
+}
+# Roll-mode time constant maximum (s) per level.
+_ROLL_TAU = {
+    "A-I-IV": (1.0, 1.4, 10.0),
+    "A-II-III": (1.4, 3.0, 10.0),
+    "B": (1.4, 3.0, 10.0),
+    "C-I-IIC-IV": (1.0, 1.4, 10.0),
+    "C-IIL-III": (1.4, 3.0, 10.0),
+}
+# Spiral: minimum time to double amplitude (s) per level, per category.
+_SPIRAL_T2 = {"A": (12.0, 8.0, 4.0), "B": (20.0, 8.0, 4.0), "C": (12.0, 8.0, 4.0)}
+
+_LONGITUDINAL = {"phugoid", "short-period", "tuck", "third-oscillatory"}
+_LATERAL = {"dutch-roll", "roll", "spiral"}
+
+
+def check_parameters(mil_class: str, flight_phase: str, required_level: int = 1) -> str | None:
+    """A sentence saying what is wrong with the parameters, or None when they are usable."""
+    if mil_class not in CLASSES:
+        return f"class '{mil_class}' is not one of {', '.join(CLASSES)}"
+    if flight_phase not in CATEGORIES:
+        return f"flight-phase category '{flight_phase}' is not one of {', '.join(CATEGORIES)}"
+    if flight_phase == "C" and mil_class == "II":
+        return ("class II in category C must say II-C (carrier-based) or II-L (land-based): "
+                "their Dutch roll and roll requirements differ")
+    if required_level not in (1, 2, 3):
+        return f"required level must be 1, 2 or 3, got {required_level}"
+    return None
+
+
+def _group(mil_class: str, category: str) -> str:
+    """Key of the Dutch roll / roll tables for a class and category."""
+    if category == "A":
+        return "A-I-IV" if mil_class in ("I", "IV") else "A-II-III"
+    if category == "B":
+        return "B"
+    return "C-I-IIC-IV" if mil_class in ("I", "II-C", "IV") else "C-IIL-III"
+
+
+def _level_minimum(value: float, minimums) -> int:
+    for level, m in enumerate(minimums, start=1):
+        if m is None or value >= m:
+            return level
+    return 4
+
+
+def _level_maximum(value: float, maximums) -> int:
+    for level, m in enumerate(maximums, start=1):
+        if value <= m:
+            return level
+    return 4
+
+
+def _level_range(value: float, ranges) -> int:
+    for level, (lo, hi) in enumerate(ranges, start=1):
+        if value >= lo and (hi is None or value <= hi):
+            return level
+    return 4
+
+
+def _row(name: str, mode: str, value, limit: str, margin, level: int, required: int,
+         note: str | None = None) -> Criterion:
+    return Criterion(STANDARD, name, value, limit, margin,
+                     "pass" if level <= required else "fail", level, mode, note)
+
+
+def _missing(name: str, mode: str, required: int, why: str) -> Criterion:
+    return Criterion(STANDARD, name, None, f"Level {required}", None, "fail", 4, mode, why)
+
+
+def _pair(modes: list[dict]) -> tuple[float, float] | None:
+    """(wn, zeta) of a second-order mode: a complex pair, or two real roots with λ1·λ2 > 0."""
+    if len(modes) == 1 and len(modes[0]["eigenvalues"]) == 2:
+        return float(modes[0]["wn"]), float(modes[0]["zeta"])
+    roots = [float(ev[0]) for m in modes for ev in m["eigenvalues"]]
+    if len(roots) == 2 and roots[0] * roots[1] > 0:
+        wn = math.sqrt(roots[0] * roots[1])
+        return wn, -(roots[0] + roots[1]) / (2.0 * wn)
+    return None
+
+
+def _real_roots_note(modes: list[dict]) -> str:
+    roots = [float(ev[0]) for m in modes for ev in m["eigenvalues"]]
+    return "real roots " + ", ".join(f"{r:.4g}" for r in roots) + " 1/s"
+
+
+def _short_period(modes, category, required) -> list[Criterion]:
+    name = "short-period damping ratio"
+    ranges = _SHORT_PERIOD[category]
+    lo, hi = ranges[required - 1]
+    limit = (f"{lo:.2f} ≤ ζsp ≤ {hi:.2f}" if hi is not None else f"ζsp ≥ {lo:.2f}") + \
+        f" (Level {required}, category {category})"
+    pair = _pair(modes)
+    if pair is None:
+        return [_row(name, "short-period", None, limit, None, 4, required,
+                     _real_roots_note(modes) + ": no damping ratio (divergent)")]
+    zeta = pair[1]
+    margin = zeta - lo if hi is None else min(zeta - lo, hi - zeta)
+    note = None if len(modes) == 1 else "equivalent ζ of the " + _real_roots_note(modes)
+    return [_row(name, "short-period", zeta, limit, margin, _level_range(zeta, ranges), required, note)]
+
+
+def _phugoid(modes, required) -> list[Criterion]:
+    name = "phugoid damping ratio"
+    pair = _pair(modes)
+    if pair is None:
+        # split into real roots with one unstable (tuck): only the Level 3 rule applies
+        roots = [float(ev[0]) for m in modes for ev in m["eigenvalues"]]
+        t2 = math.log(2) / max(roots)
+        level = 3 if t2 >= _PHUGOID_T2 else 4
+        return [_row(name, "phugoid", None, f"Level {required}", None, level, required,
+                     _real_roots_note(modes) + f": divergent, time to double {t2:.4g} s "
+                     f"(Level 3 needs ≥ {_PHUGOID_T2:g} s)")]
+    wn, zeta = pair
+    # Level 3 asks for time to double ≥ 55 s: ln2 / (-ζ ωn) ≥ 55  ⇔  ζ ≥ -ln2 / (55 ωn)
+    zeta3 = -math.log(2) / (_PHUGOID_T2 * wn) if wn > 0 else 0.0
+    bounds = _PHUGOID_ZETA + (zeta3,)
+    level = _level_minimum(zeta, bounds)
+    if required < 3:
+        limit = f"ζp ≥ {bounds[required - 1]:g} (Level {required})"
+    else:
+        limit = f"time to double ≥ {_PHUGOID_T2:g} s, i.e. ζp ≥ {zeta3:.4g} (Level 3)"
+    note = None if len(modes) == 1 else "equivalent ζ of the " + _real_roots_note(modes)
+    return [_row(name, "phugoid", zeta, limit, zeta - bounds[required - 1], level, required, note)]
+
+
+def _dutch_roll(mode, group, required) -> list[Criterion]:
+    table = _DUTCH_ROLL[group]
+    wn, zeta = float(mode["wn"]), float(mode["zeta"])
+    figures = (("Dutch roll damping ratio", zeta, "ζd", ""),
+               ("Dutch roll total damping ζd·ωnd", zeta * wn, "ζd·ωnd", " rad/s"),
+               ("Dutch roll natural frequency", wn, "ωnd", " rad/s"))
+    rows = []
+    for k, (name, value, symbol, unit) in enumerate(figures):
+        minimums = tuple(level[k] for level in table)
+        bound = minimums[required - 1]
+        if bound is None:
+            limit, margin = f"no {symbol} requirement at Level {required}", None
+        else:
+            limit, margin = f"{symbol} ≥ {bound:g}{unit} (Level {required})", value - bound
+        rows.append(_row(name, "dutch-roll", value, limit, margin, _level_minimum(value, minimums),
+                         required))
+    return rows
+
+
+def _roll(mode, group, required) -> list[Criterion]:
+    name = "roll-mode time constant"
+    maximums = _ROLL_TAU[group]
+    limit = f"τR ≤ {maximums[required - 1]:g} s (Level {required})"
+    if not mode["stable"]:
+        return [_row(name, "roll", None, limit, None, 4, required,
+                     f"roll mode unstable (eigenvalue {mode['eigenvalues'][0][0]:.4g} 1/s)")]
+    tau = float(mode["time_constant_s"])
+    return [_row(name, "roll", tau, limit, maximums[required - 1] - tau,
+                 _level_maximum(tau, maximums), required)]
+
+
+def _spiral(mode, category, required) -> list[Criterion]:
+    name = "spiral time to double amplitude"
+    minimums = _SPIRAL_T2[category]
+    limit = f"T2 ≥ {minimums[required - 1]:g} s if divergent (Level {required}, category {category})"
+    t2 = mode.get("time_to_double_s")
+    if t2 is None:  # stable or neutral spiral: no divergence, meets every level
+        return [_row(name, "spiral", None, limit, None, 1, required,
+                     "spiral not divergent: meets every level")]
+    t2 = float(t2)
+    return [_row(name, "spiral", t2, limit, t2 - minimums[required - 1],
+                 _level_minimum(t2, minimums), required)]
+
+
+def _modes_by_name(doc: dict) -> dict[str, list[dict]]:
+    try:
+        subsystems = doc["subsystems"]
+        found: dict[str, list[dict]] = {}
+        for sub in subsystems:
+            for m in sub["modes"]:
+                found.setdefault(m["name"], []).append(m)
+    except (KeyError, TypeError) as exc:
+        raise CriterionError(f"{STANDARD}: the modes document lacks {exc}") from None
+    return found
+
+
+def judge_modes(doc: dict, mil_class: str, flight_phase: str, required_level: int = 1) -> list[Criterion]:
+    """MIL-F-8785C rows for every aircraft mode of a ``fossen modes --json`` document.
+
+    Longitudinal rows (short period, phugoid) are given when the document has
+    longitudinal modes, lateral rows (Dutch roll ζ, ζωn, ωn; roll τR; spiral T2) when it
+    has lateral ones; a mode the naming rule did not find is a failed row (Level 4). The
+    last row is the overall level, the worst over the modes.
+
+    Raises
+    ------
+    CriterionError
+        When the document has no aircraft mode at all, or lacks the modes keys.
+    ValueError
+        When the parameters are unusable (see :func:`check_parameters`).
+    """
+    problem = check_parameters(mil_class, flight_phase, required_level)
+    if problem:
+        raise ValueError(problem)
+    group = _group(mil_class, flight_phase)
+    found = _modes_by_name(doc)
+    names = set(found)
+    rows: list[Criterion] = []
+    if names & _LONGITUDINAL:
+        if "short-period" in found:
+            rows += _short_period(found["short-period"], flight_phase, required_level)
+        else:
+            rows.append(_missing("short-period damping ratio", "short-period", required_level,
+                                 "short period not identified"))
+        phugoid = found.get("phugoid") or found.get("tuck")
+        if phugoid:
+            rows += _phugoid(phugoid, required_level)
+        else:
+            rows.append(_missing("phugoid damping ratio", "phugoid", required_level,
+                                 "phugoid not identified"))
+    if names & _LATERAL:
+        for mode_name, judge in (("dutch-roll", _dutch_roll), ("roll", _roll), ("spiral", None)):
+            modes = found.get(mode_name, [])
+            if len(modes) != 1:
+                what = "not identified" if not modes else f"{len(modes)} modes of that name"
+                rows.append(_missing(f"{mode_name} mode", mode_name, required_level, what))
+            elif judge is None:
+                rows += _spiral(modes[0], flight_phase, required_level)
+            else:
+                rows += judge(modes[0], group, required_level)
+    if not rows:
+        raise CriterionError(f"{STANDARD}: no aircraft mode (phugoid, short period, Dutch roll, "
+                             "roll, spiral) in the modes document")
+    worst = worst_level(rows)
+    rows.append(Criterion(STANDARD, "overall flying-qualities level", float(worst),
+                          f"Level {required_level} or better (class {mil_class}, category {flight_phase})",
+                          float(required_level - worst), "pass" if worst <= required_level else "fail",
+                          worst, None, "worst level over the modes"))
+    return rows
+
+
+def mode_levels(rows: list[Criterion]) -> dict[str, int]:
+    """Level of each mode: the worst over its rows."""
+    out: dict[str, int] = {}
+    for r in rows:
+        if r.mode is not None and r.level is not None:
+            out[r.mode] = max(out.get(r.mode, 1), r.level)
+    return out

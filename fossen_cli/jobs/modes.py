@@ -1,0 +1,65 @@
+"""The ``modes`` job: modal analysis with its table, JSON document, CSV and pole map."""
+
+from __future__ import annotations
+
+from fossen_cli.jobs import Analysis, JobResult, model_of
+
+__all__ = ["run_modes", "modes_headline", "ANALYSIS"]
+
+# modes that are the vehicle's own (servo and filter roots are not headline figures)
+_HEADLINE_SKIP = {"actuator", "filter", "integrator", "unidentified"}
+
+
+def run_modes(vehicle, *, files: bool = True) -> JobResult:
+    """Modal analysis of ``vehicle`` (file name, Vehicle or Model).
+
+    Returns the ``fossen modes --json`` document, the mode table, and (``files``)
+    ``modes.csv`` and ``poles.png``.
+    """
+    from fossen_cli.analysis.modes import modes
+    from fossen_cli.output.modes import modes_csv, modes_json, modes_text, poles_png
+
+    result = modes(model_of(vehicle))
+    out = {"modes.csv": modes_csv(result), "poles.png": poles_png(result)} if files else {}
+    return JobResult(modes_json(result), modes_text(result), out)
+
+
+def modes_headline(doc: dict) -> dict:
+    """Per named vehicle mode: ωn and ζ of an oscillation, the eigenvalue of a real root.
+
+    Columns are ``<mode>.wn_rad_s``, ``<mode>.zeta`` and ``<mode>.eigenvalue_1_s`` (the
+    real part, continuous through zero, unlike a time to half or double). A mode name
+    that occurs more than once (a split pair) gets the subsystem and an index.
+    """
+    out: dict = {}
+    seen: dict = {}
+    for sub in doc["subsystems"]:
+        for m in sub["modes"]:
+            if m["name"] in _HEADLINE_SKIP:
+                continue
+            seen[m["name"]] = seen.get(m["name"], 0) + 1
+    counter: dict = {}
+    for sub in doc["subsystems"]:
+        for m in sub["modes"]:
+            name = m["name"]
+            if name in _HEADLINE_SKIP:
+                continue
+            if seen[name] > 1:
+                counter[name] = counter.get(name, 0) + 1
+                name = f"{sub['name']}.{name}{counter[name]}"
+            if len(m["eigenvalues"]) == 2:
+                out[f"{name}.wn_rad_s"] = m["wn"]
+                out[f"{name}.zeta"] = m["zeta"]
+            else:
+                out[f"{name}.eigenvalue_1_s"] = m["eigenvalues"][0][0]
+    return out
+
+
+ANALYSIS = Analysis(
+    name="modes",
+    run=run_modes,
+    kinds=("aircraft-linear", "state-space"),
+    options={},
+    headline=modes_headline,
+    description="modal analysis: eigenvalues, ωn, ζ, periods, time constants per subsystem",
+)
