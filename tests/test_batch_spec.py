@@ -160,13 +160,15 @@ def test_ambiguous_coefficient_names_its_candidates(write_batch, write_vehicle):
             analyses: {modes: {}}
             scale: {gain: [2.0]}
         """)
-    with pytest.raises(VehicleFileError, match=r"'gain' is ambiguous .*condition.gain, condition.nested.gain"):
+    with pytest.raises(VehicleFileError, match=r"'gain' is ambiguous .*condition.gain, "
+                                               r"condition.nested.gain"):
         load_plan(batch)
     batch.write_text(batch.read_text().replace("{gain: [2.0]}", "{nested.gain: [2.0]}"))
     assert load_plan(batch).cases[0].spec.factors == ((("condition", "nested", "gain"), 2.0),)
 
 
-def test_bad_vehicle_file_named_by_a_batch_reports_the_vehicle_line(cli, write_batch, write_vehicle, tmp_path):
+def test_bad_vehicle_file_named_by_a_batch_reports_the_vehicle_line(cli, write_batch, write_vehicle,
+                                                                    tmp_path):
     write_vehicle("""
         name: broken
         kind: aircraft-linear

@@ -216,8 +216,9 @@ def test_roll_time_constant_levels_at_every_boundary(cls, cat):
     maximums = roll_maximums(cls, cat)
     for level, bound in enumerate(maximums, start=1):
         inside, outside = across(bound, "max")
-        r_in = row(judge_modes(doc(roll=real_mode("roll", -1 / inside)), cls, cat), "roll-mode time constant")
-        r_out = row(judge_modes(doc(roll=real_mode("roll", -1 / outside)), cls, cat), "roll-mode time constant")
+        name = "roll-mode time constant"
+        r_in = row(judge_modes(doc(roll=real_mode("roll", -1 / inside)), cls, cat), name)
+        r_out = row(judge_modes(doc(roll=real_mode("roll", -1 / outside)), cls, cat), name)
         assert r_in.value == pytest.approx(inside)
         assert r_in.level == level and r_out.level == level + 1
         assert r_in.margin == pytest.approx(maximums[0] - inside)

@@ -16,7 +16,10 @@ from dataclasses import dataclass, field
 from fossen_cli.batch.spec import CaseSpec
 from fossen_cli.errors import FossenError, InputError
 
-__all__ = ["CaseOutcome", "run_case", "run_cases", "default_jobs"]
+__all__ = ["CaseOutcome", "run_case", "run_cases", "default_jobs", "CONNECT_TIMEOUT_S"]
+
+#: how long to try reaching a Dask scheduler before saying it cannot be reached
+CONNECT_TIMEOUT_S = 20.0
 
 
 @dataclass(frozen=True)
@@ -94,7 +97,7 @@ def _dask(specs, address, on_done):
     except ImportError:
         raise InputError("--scheduler needs Dask: pip install 'fossen[dask]'") from None
     try:
-        client = Client(address, timeout="20s", set_as_default=False)
+        client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s", set_as_default=False)
     except (OSError, TimeoutError, ValueError) as exc:
         raise InputError(f"--scheduler {address}: cannot connect to the Dask scheduler ({exc})") from None
     outcomes: dict[int, CaseOutcome] = {}
@@ -102,7 +105,7 @@ def _dask(specs, address, on_done):
         keys = [f"fossen-{s.id}-{s.index}" for s in specs]
         futures = client.map(run_case, list(specs), pure=False, key=keys)
         by_key = {f.key: s for f, s in zip(futures, specs)}
-        for fut in dask_completed(futures):
+        for fut in dask_completed(futures, loop=client.loop):
             spec = by_key[fut.key]
             outcomes[spec.index] = fut.result()
             on_done(spec, outcomes[spec.index])

@@ -114,18 +114,22 @@ def _sweep_png(table: SweepTable, param: str, batch: str) -> bytes | None:
 
     ip = 3 + table.params.index(param)
     numeric = [r for r in table.rows if _is_number(r[ip])]
-    figures = table.figures[:_MAX_PLOT_PANELS]
+    header = table.header
+    figures = [f for f in table.figures if any(_is_number(r[header.index(f)]) for r in numeric)]
+    figures = figures[:_MAX_PLOT_PANELS]
     if not numeric or not figures:
         return None
-    others = [3 + table.params.index(p) for p in table.swept if p != param]
+    # lines are told apart by the other parameters that vary among these cases
+    others = [3 + table.params.index(p) for p in table.swept if p not in (param, "sample")]
+    others = [i for i in others if len({repr(r[i]) for r in numeric}) > 1]
     groups: dict[tuple, list] = {}
     for r in numeric:
         groups.setdefault((r[1],) + tuple(repr(r[i]) for i in others), []).append(r)
     ncol = min(3, len(figures))
     nrow = -(-len(figures) // ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.4 * nrow), squeeze=False)
-    scatter = len(groups) > _MAX_LINES  # Monte Carlo or many lines: points only
-    header = table.header
+    # Monte Carlo samples or many lines: points only
+    scatter = len(groups) > _MAX_LINES or param.startswith("sample.")
     for k, name in enumerate(figures):
         ax = axes[k // ncol][k % ncol]
         j = header.index(name)
@@ -145,10 +149,13 @@ def _sweep_png(table: SweepTable, param: str, batch: str) -> bytes | None:
     for k in range(len(figures), nrow * ncol):
         axes[k // ncol][k % ncol].set_visible(False)
     if not scatter and len(groups) > 1:
-        axes[0][0].legend(fontsize=7)
+        axes[0][0].legend(fontsize=7, loc="best")
     vehicles = sorted({r[1] for r in numeric})
     fig.suptitle(f"{batch}: {table.analysis} headline figures vs {param} ({', '.join(vehicles)})")
-    fig.tight_layout()
+    # fixed spacing: tight_layout would cost more than the drawing itself on a grid of panels
+    height = 3.4 * nrow
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.6 / height, top=1 - 0.5 / height, wspace=0.4,
+                        hspace=0.5)
     return figure_png_bytes(fig)
 
 
@@ -342,6 +349,8 @@ def render_report(plan, summary: dict, outcomes) -> dict[str, bytes]:
     for name, table in sweeps.items():
         files[f"sweeps/{name}.csv"] = csv_bytes(table.header, table.rows)
         for p in table.swept:
+            if p == "sample":  # the sample number is a label, not a physical parameter
+                continue
             png = _sweep_png(table, p, summary["batch"])
             if png is not None:
                 sweep_pngs[f"{name}-{_SAFE.sub('-', p)}.png"] = png
