@@ -28,7 +28,8 @@ VehicleArg = Annotated[str, typer.Argument(
 JsonOpt = Annotated[bool, typer.Option("--json", help="print one JSON document on stdout")]
 OutOpt = Annotated[Path | None, typer.Option("--out", help="folder for CSV/PNG files")]
 SpeedOpt = Annotated[float | None, typer.Option(
-    "--speed", help="trim airspeed (m/s; aircraft-6dof; default: the file's operating_point)")]
+    "--speed", help="trim airspeed (aircraft-6dof; default: the file's operating_point) or a ship's "
+                    "approach speed replacing the file's (m/s)")]
 ClimbOpt = Annotated[float | None, typer.Option(
     "--climb", help="flight-path angle (deg, + climbing; aircraft-6dof)")]
 TurnOpt = Annotated[float | None, typer.Option(
@@ -56,6 +57,15 @@ def _emit(as_json: bool, doc, text: str) -> None:
     from fossen_cli.output.jsonout import dumps
 
     typer.echo(dumps(doc) if as_json else text)
+
+
+def _finish(result, as_json: bool, out: Path | None) -> None:
+    """Write a job's files for --out, then print its JSON document or its text."""
+    from fossen_cli.output.files import write_outputs
+
+    if out is not None:
+        write_outputs(out, result.files)
+    _emit(as_json, result.doc, result.text)
 
 
 def _version(value: bool) -> None:
@@ -126,21 +136,10 @@ def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None,
 
     Nonlinear vehicles are linearized first (aircraft-6dof: about the trim the options ask for).
     """
-    from fossen_cli.analysis.linearize import model_for_modes
-    from fossen_cli.analysis.modes import modes as run_modes
-    from fossen_cli.analysis.trim import trim_condition
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.modes import modes_csv, modes_json, modes_text, poles_png
-    from fossen_cli.output.trim import modes_trim_json, modes_trim_text
+    from fossen_cli.jobs import run_job
 
-    model = load_model(vehicle)
-    linear, lin = model_for_modes(model, trim_condition(model, speed, climb, turn_radius, altitude))
-    result = run_modes(linear)
-    if out is not None:
-        write_outputs(out, {"modes.csv": modes_csv(result), "poles.png": poles_png(result)})
-    doc = modes_trim_json(modes_json(result), lin) if as_json else None
-    _emit(as_json, doc, "" if as_json else modes_trim_text(modes_text(result), lin))
+    _finish(run_job("modes", vehicle, files=out is not None, speed=speed, climb=climb,
+                    turn_radius=turn_radius, altitude=altitude), as_json, out)
 
 
 @app.command("trim")
@@ -149,16 +148,10 @@ def trim_cmd(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = None
              turn_radius: TurnOpt = None, altitude: AltitudeOpt = None, as_json: JsonOpt = False,
              out: OutOpt = None) -> None:
     """Trim an aircraft-6dof vehicle: straight, climbing or coordinated-turn steady flight."""
-    from fossen_cli.analysis.trim import trim, trim_condition
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.trim import trim_csv, trim_json, trim_text
+    from fossen_cli.jobs import run_job
 
-    model = load_model(vehicle)
-    result = trim(model, trim_condition(model, speed, climb, turn_radius, altitude))
-    if out is not None:
-        write_outputs(out, {"trim.csv": trim_csv(result)})
-    _emit(as_json, trim_json(result) if as_json else None, "" if as_json else trim_text(result))
+    _finish(run_job("trim", vehicle, files=out is not None, speed=speed, climb=climb,
+                    turn_radius=turn_radius, altitude=altitude), as_json, out)
 
 
 @app.command()
@@ -167,17 +160,10 @@ def linearize(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = Non
               turn_radius: TurnOpt = None, altitude: AltitudeOpt = None, as_json: JsonOpt = False,
               out: OutOpt = None) -> None:
     """Numerical linearization at the trim (aircraft-6dof) or the set point (satellite)."""
-    from fossen_cli.analysis.linearize import linearize as run_linearize
-    from fossen_cli.analysis.trim import trim_condition
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.trim import linearize_json, linearize_text, matrices_csv
+    from fossen_cli.jobs import run_job
 
-    model = load_model(vehicle)
-    lin = run_linearize(model, trim_condition(model, speed, climb, turn_radius, altitude))
-    if out is not None:
-        write_outputs(out, matrices_csv(lin))
-    _emit(as_json, linearize_json(lin) if as_json else None, "" if as_json else linearize_text(lin))
+    _finish(run_job("linearize", vehicle, files=out is not None, speed=speed, climb=climb,
+                    turn_radius=turn_radius, altitude=altitude), as_json, out)
 
 
 @app.command()
@@ -194,44 +180,29 @@ def simulate(
     out: OutOpt = None,
 ) -> None:
     """Satellite attitude run: PD regulation to the set point (or torque-free with --free)."""
-    from fossen_cli.factory import load_model
-    from fossen_cli.maneuvers.attitude import attitude_run
-    from fossen_cli.output.attitude import attitude_csv, attitude_json, attitude_png, attitude_text
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.units import rad
+    from fossen_cli.jobs import run_job
 
-    run = attitude_run(load_model(vehicle), None if attitude is None else [rad(a) for a in attitude],
-                       None if rates is None else [rad(r) for r in rates], duration, controlled=not free)
-    if out is not None:
-        write_outputs(out, {"attitude.csv": attitude_csv(run), "attitude.png": attitude_png(run)})
-    _emit(as_json, attitude_json(run) if as_json else None, "" if as_json else attitude_text(run))
-
-
-SpeedOpt = Annotated[float | None, typer.Option(
-    "--speed", help="approach speed (m/s) replacing the file's, for kinds that take one")]
+    _finish(run_job("simulate", vehicle, files=out is not None, attitude=attitude, rates=rates,
+                    duration=duration, free=free), as_json, out)
 
 
 @app.command()
 @_reports_errors
 def nomoto(
     vehicle: VehicleArg,
-    step: Annotated[float, typer.Option("--step", help="rudder step for the fit of nonlinear models (deg)")]
-    = 5.0,
-    duration: Annotated[float, typer.Option("--duration", help="fit window of the rudder step (s)")] = 200.0,
+    step: Annotated[float | None, typer.Option(
+        "--step", help="rudder step for the fit of nonlinear models (deg) [default: 5]")] = None,
+    duration: Annotated[float | None, typer.Option(
+        "--duration", help="fit window of the rudder step (s) [default: 200]")] = None,
     speed: SpeedOpt = None,
     as_json: JsonOpt = False,
     out: OutOpt = None,
 ) -> None:
     """Nomoto K, T1, T2, T3 and T, course stability, pivot point; step-response fit of nonlinear ships."""
-    from fossen_cli.analysis.nomoto import nomoto as run_nomoto
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.nomoto import nomoto_csv, nomoto_json, nomoto_png, nomoto_text
+    from fossen_cli.jobs import run_job
 
-    result = run_nomoto(load_model(vehicle, speed=speed), step_deg=step, duration_s=duration)
-    if out is not None:
-        write_outputs(out, {"nomoto.csv": nomoto_csv(result), "nomoto_fit.png": nomoto_png(result)})
-    _emit(as_json, nomoto_json(result), nomoto_text(result) if not as_json else "")
+    _finish(run_job("nomoto", vehicle, files=out is not None, step=step, duration=duration, speed=speed),
+            as_json, out)
 
 
 @app.command()
@@ -248,15 +219,41 @@ def bode(
     out: OutOpt = None,
 ) -> None:
     """Bode plot (gain dB, phase deg) of the vehicle's linear model(s); Nomoto 1st and 2nd order together."""
-    from fossen_cli.analysis.frequency import bode as run_bode
-    from fossen_cli.factory import load_model
-    from fossen_cli.output.bode import bode_csv, bode_json, bode_png, bode_text
-    from fossen_cli.output.files import write_outputs
+    from fossen_cli.jobs import run_job
 
-    result = run_bode(load_model(vehicle, speed=speed), input_name, output_name, wmin, wmax)
-    if out is not None:
-        write_outputs(out, {"bode.csv": bode_csv(result), "bode.png": bode_png(result)})
-    _emit(as_json, bode_json(result), bode_text(result) if not as_json else "")
+    _finish(run_job("bode", vehicle, files=out is not None, input=input_name, output=output_name,
+                    wmin=wmin, wmax=wmax, speed=speed), as_json, out)
+
+
+@app.command()
+@_reports_errors
+def report(
+    batch: Annotated[Path, typer.Argument(help="batch file (YAML): vehicles, analyses, criteria")],
+    out: Annotated[Path, typer.Option("--out", help="report folder (created if needed)")],
+    jobs: Annotated[int | None, typer.Option("--jobs", help="worker processes (default: number of cores)")]
+    = None,
+    scheduler: Annotated[str | None, typer.Option(
+        "--scheduler", help="address of a Dask distributed scheduler to run the cases on")] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Run a batch of vehicles and analyses, judge them (IMO, MIL-F-8785C), write a report.
+
+    Exit status: 0 every criterion met, 1 a criterion failed, 2 bad input (nothing
+    written), 3 a case failed numerically (the report still names it).
+    """
+    from fossen_cli.batch import run_report
+    from fossen_cli.output.progress import progress_bar
+    from fossen_cli.output.report import summary_text, write_report
+
+    result = run_report(batch, jobs=jobs, scheduler=scheduler, progress=progress_bar, out=out)
+    write_report(out, result.files)
+    table = summary_text(result.summary, out)
+    if as_json:
+        typer.echo(table, err=True)
+        _emit(True, result.summary, "")
+    else:
+        typer.echo(table)
+    raise typer.Exit(result.exit_code)
 
 
 def main() -> None:

@@ -9,7 +9,7 @@ from fossen_cli.models import kind_module
 from fossen_cli.models.base import Model
 from fossen_cli.vehicles import Vehicle, load_vehicle
 
-__all__ = ["build_model", "load_model"]
+__all__ = ["build_model", "load_model", "accepts_option"]
 
 
 def build_model(vehicle: Vehicle, **options) -> Model:
@@ -20,16 +20,19 @@ def build_model(vehicle: Vehicle, **options) -> Model:
     """
     module = kind_module(vehicle.kind)
     options = {k: v for k, v in options.items() if v is not None}
-    if options:
-        import inspect
-
-        accepted = inspect.signature(module.build).parameters
-        for key in options:
-            if key not in accepted:
-                raise InputError(f"{vehicle.file}: kind '{vehicle.kind}' does not take --{key}")
+    for key in options:
+        if not accepts_option(vehicle.kind, key):
+            raise InputError(f"{vehicle.file}: kind '{vehicle.kind}' does not take --{key}")
     model = module.build(vehicle, **options)
     model.parameters.setdefault("vehicle", vehicle)
     return model
+
+
+def accepts_option(kind: str, name: str) -> bool:
+    """Whether the kind's ``build`` takes the option ``name`` (e.g. ``speed``)."""
+    import inspect
+
+    return name in inspect.signature(kind_module(kind).build).parameters
 
 
 def load_model(name: str | Path, **options) -> Model:

@@ -1,0 +1,33 @@
+"""The ``linearize`` job: numerical Jacobians at the trim (or set point), decoupled blocks."""
+
+from __future__ import annotations
+
+from fossen_cli.jobs import TRIM_OPTIONS, Analysis, JobResult, model_of
+
+__all__ = ["run_linearize", "ANALYSIS"]
+
+
+def run_linearize(vehicle, *, files: bool = True, speed: float | None = None, climb: float | None = None,
+                  turn_radius: float | None = None, altitude: float | None = None) -> JobResult:
+    """Linear model about the trim the options ask for (see ``run_trim``).
+
+    Returns the ``fossen linearize --json`` document, its text and (``files``) ``A.csv``,
+    ``B.csv`` and the per-block matrices.
+    """
+    from fossen_cli.analysis.linearize import linearize
+    from fossen_cli.analysis.trim import trim_condition
+    from fossen_cli.output.trim import linearize_json, linearize_text, matrices_csv
+
+    model = model_of(vehicle)
+    lin = linearize(model, trim_condition(model, speed, climb, turn_radius, altitude))
+    return JobResult(linearize_json(lin), linearize_text(lin), matrices_csv(lin) if files else {})
+
+
+ANALYSIS = Analysis(
+    name="linearize",
+    run=run_linearize,
+    kinds=("aircraft-linear", "state-space", "aircraft-6dof", "satellite"),
+    options=TRIM_OPTIONS,
+    headline=lambda doc: {"coupling_norm": doc["coupling_norm"]},
+    description="numerical linearization and the coupling between the decoupled blocks",
+)

@@ -1,0 +1,40 @@
+"""The ``trim`` job: steady flight of an aircraft-6dof vehicle."""
+
+from __future__ import annotations
+
+from fossen_cli.jobs import TRIM_OPTIONS, Analysis, JobResult, model_of
+
+__all__ = ["run_trim", "ANALYSIS"]
+
+
+def run_trim(vehicle, *, files: bool = True, speed: float | None = None, climb: float | None = None,
+             turn_radius: float | None = None, altitude: float | None = None) -> JobResult:
+    """Trim at airspeed ``speed`` (m/s), flight-path angle ``climb`` (deg), turn radius (m).
+
+    Returns the ``fossen trim --json`` document, its text and (``files``) ``trim.csv``.
+    """
+    from fossen_cli.analysis.trim import trim, trim_condition
+    from fossen_cli.output.trim import trim_csv, trim_json, trim_text
+
+    model = model_of(vehicle)
+    result = trim(model, trim_condition(model, speed, climb, turn_radius, altitude))
+    return JobResult(trim_json(result), trim_text(result), {"trim.csv": trim_csv(result)} if files else {})
+
+
+def trim_headline(doc: dict) -> dict:
+    """Trimmed angles and controls (deg, throttle 0-1) and the residual."""
+    out = {f"{k}": doc[k] for k in ("alpha_deg", "beta_deg", "theta_deg", "phi_deg")}
+    for name, value in doc["controls"].items():
+        out[name if name == "delta_t" else f"{name}_deg"] = value
+    out["residual"] = doc["residual"]
+    return out
+
+
+ANALYSIS = Analysis(
+    name="trim",
+    run=run_trim,
+    kinds=("aircraft-6dof",),
+    options=TRIM_OPTIONS,
+    headline=trim_headline,
+    description="trim: straight, climbing or coordinated-turn steady flight",
+)
