@@ -13,6 +13,8 @@ __all__ = [
     "LENGTH",
     "MASS",
     "ANGLE",
+    "SPEED",
+    "ROTATION",
     "DEG",
     "G0",
     "to_si",
@@ -29,16 +31,21 @@ MASS = {"kg": 1.0, "lb": 0.45359237, "slug": 14.593902937}
 ANGLE = {"rad": 1.0, "deg": math.pi / 180.0}
 #: speeds in metres per second per unit
 SPEED = {"m/s": 1.0, "ft/s": 0.3048, "kn": 1852.0 / 3600.0, "km/h": 1.0 / 3.6}
+#: revolutions per second per unit of shaft (rotational) speed
+ROTATION = {"rev/s": 1.0, "rpm": 1.0 / 60.0, "rad/s": 1.0 / (2.0 * math.pi)}
 #: radians per degree
 DEG = math.pi / 180.0
 #: standard gravity (m/s^2)
 G0 = 9.80665
 
-_TABLES = {"length": LENGTH, "mass": MASS, "angle": ANGLE, "speed": SPEED}
+_TABLES = {"length": LENGTH, "mass": MASS, "angle": ANGLE, "speed": SPEED, "rotation": ROTATION}
 
 
 def to_si(value: float, quantity: str, unit: str) -> float:
-    """Convert ``value`` given in ``unit`` of ``quantity`` (length, mass, angle, speed) to SI."""
+    """Convert ``value`` given in ``unit`` of ``quantity`` (length, mass, angle, speed, rotation) to SI.
+
+    Rotation (shaft) speeds convert to rev/s, the unit propeller coefficients use.
+    """
     return value * _TABLES[quantity][unit]
 
 

@@ -1,8 +1,20 @@
 """The one simulation entry point every maneuver uses: solve_ivp with stated tolerances.
 
-The command is a function of time and state; maneuvers whose command switches (a
-zigzag's rudder reversals) pass events and integrate segment by segment so the solver
-never steps across a switch.
+Two kinds of switching are handled without letting the solver step across a kink:
+
+* **Command switches** (a zigzag's rudder reversals) belong to the maneuver: it passes a
+  terminal event, gets the trajectory up to the switch, and calls :func:`simulate` again
+  with the next command; :func:`join` glues the pieces into one trajectory.
+* **Model switches** (an actuator reaching its rate limit) belong to the model: each
+  ``Model.switches`` function ``s(t, x, u)`` is zero exactly where the right-hand side
+  stops being smooth. :func:`simulate` watches them as terminal events and restarts the
+  solver at each crossing, so every step integrates one smooth branch of ``f`` and the
+  error control means what it says. The switch that just fired is watched only for a
+  crossing back (its direction of motion at the restart point is measured), so a restart
+  on the surface never re-triggers it.
+
+The dense outputs of all pieces are kept as one :class:`scipy.integrate.OdeSolution`,
+so event marks and CSV samples come from the solution itself, not from a sample rate.
 """
 
 from __future__ import annotations
@@ -11,29 +23,39 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import OdeSolution, solve_ivp
 
 from fossen_cli.errors import NumericalError
 from fossen_cli.models.base import Model
 
-__all__ = ["Trajectory", "simulate", "DEFAULT_RTOL", "DEFAULT_ATOL"]
+__all__ = ["Trajectory", "simulate", "join", "DEFAULT_RTOL", "DEFAULT_ATOL"]
 
 DEFAULT_RTOL = 1e-8
 DEFAULT_ATOL = 1e-9
 
+#: more restarts than this in one call means the trajectory chatters along a switch
+MAX_RESTARTS = 10_000
+
 
 @dataclass(frozen=True)
 class Trajectory:
-    """A simulated run: time, states (n×k), commands (m×k), the dense solution."""
+    """A simulated run: time, states (n×k), commands (m×k), the dense solution.
+
+    ``t_events`` / ``y_events`` hold, per event passed to :func:`simulate`, the times
+    and states of its zero crossings (solve_ivp's layout). ``pieces`` is the number of
+    solver restarts plus one (model switches and, after :func:`join`, command switches).
+    """
 
     t: np.ndarray
     x: np.ndarray
     u: np.ndarray
     state_names: tuple[str, ...]
     input_names: tuple[str, ...]
-    solution: object  # scipy OdeSolution (dense output)
+    solution: OdeSolution
     t_events: tuple = ()
     y_events: tuple = ()
+    pieces: int = 1
+    nfev: int = 0
 
     def state(self, name: str) -> np.ndarray:
         return self.x[self.state_names.index(name)]
@@ -41,6 +63,23 @@ class Trajectory:
     def at(self, t) -> np.ndarray:
         """States at time(s) ``t`` from the dense solution."""
         return self.solution(t)
+
+
+def _as_event(fun: Callable, terminal: bool, direction: float) -> Callable:
+    def event(t, x):
+        return fun(t, x)
+
+    event.terminal = terminal
+    event.direction = direction
+    return event
+
+
+def _motion_direction(g: Callable, fun: Callable, t0: float, x0: np.ndarray, span: float) -> float:
+    """Sign of dg/dt along the trajectory at (t0, x0), from one explicit Euler step."""
+    h = 1e-7 * max(span, 1e-3)
+    g0 = g(t0, x0)
+    g1 = g(t0 + h, x0 + h * fun(t0, x0))
+    return float(np.sign(g1 - g0))
 
 
 def simulate(
@@ -62,30 +101,123 @@ def simulate(
     command : callable
         ``command(t, x) -> u`` (length = number of inputs).
     events : sequence of callable
-        solve_ivp events ``g(t, x)`` (attributes ``terminal``/``direction`` honoured).
+        solve_ivp events ``g(t, x)`` (attributes ``terminal``/``direction`` honoured). A
+        terminal event ends the run at its crossing (the last sample is the event point).
     rtol, atol : float
         solve_ivp error control (local error ≤ atol + rtol·|x| per step).
+    t_eval : array, optional
+        Times to report in ``t``/``x`` instead of the solver's steps (the dense solution
+        is kept either way).
 
     Raises
     ------
     NumericalError
-        When the solver fails or the state becomes non-finite.
+        When the solver fails, the state becomes non-finite, or the trajectory chatters
+        on an actuator switch.
     """
     x0 = np.array(model.x0 if x0 is None else x0, dtype=float)
+    t0, tf = float(t_span[0]), float(t_span[1])
 
     def fun(t, x):
         return model.f(t, x, command(t, x))
 
-    with np.errstate(over="raise", invalid="raise"):
-        try:
-            sol = solve_ivp(fun, t_span, x0, method=method, rtol=rtol, atol=atol,
-                            max_step=max_step, events=list(events) or None, dense_output=True,
-                            t_eval=t_eval)
-        except FloatingPointError as exc:
-            raise NumericalError(f"{model.name}: simulation diverged ({exc})") from None
-    if sol.status < 0 or not np.all(np.isfinite(sol.y)):
-        raise NumericalError(f"{model.name}: simulation failed at t = {sol.t[-1]:.6g} s: {sol.message}")
-    u = np.column_stack([command(t, x) for t, x in zip(sol.t, sol.y.T)]) if sol.t.size else \
+    user = [_as_event(e, bool(getattr(e, "terminal", False)), float(getattr(e, "direction", 0.0)))
+            for e in events]
+    switches = [(lambda t, x, s=s: s(t, x, command(t, x))) for s in model.switches]
+    t_ev: list[list[float]] = [[] for _ in user]
+    y_ev: list[list[np.ndarray]] = [[] for _ in user]
+    ts: list[float] = [t0]
+    interpolants: list = []
+    t_out: list[np.ndarray] = []
+    x_out: list[np.ndarray] = []
+    fired: int | None = None
+    pieces = 0
+    nfev = 0
+    t, x = t0, x0
+    while True:
+        sw_events = []
+        for k, g in enumerate(switches):
+            direction = 0.0
+            if k == fired or abs(g(t, x)) < 1e-12:
+                # on the surface: count only a crossing back, against the motion now
+                direction = -_motion_direction(g, fun, t, x, tf - t0)
+                if direction == 0.0:
+                    continue  # stays on the surface: nothing to watch in this piece
+            sw_events.append((k, _as_event(g, True, direction)))
+        all_events = user + [e for _, e in sw_events]
+        with np.errstate(over="raise", invalid="raise"):
+            try:
+                sol = solve_ivp(fun, (t, tf), x, method=method, rtol=rtol, atol=atol,
+                                max_step=max_step, events=all_events or None, dense_output=True,
+                                t_eval=None if t_eval is None else t_eval[(t_eval >= t) & (t_eval <= tf)])
+            except (FloatingPointError, ZeroDivisionError, OverflowError) as exc:
+                raise NumericalError(f"{model.name}: simulation diverged near t = {t:.6g} s ({exc})") \
+                    from None
+            except ValueError as exc:
+                if "math domain" not in str(exc):
+                    raise
+                raise NumericalError(f"{model.name}: simulation left the model's domain near "
+                                     f"t = {t:.6g} s ({exc})") from None
+        pieces += 1
+        nfev += sol.nfev
+        if sol.status < 0 or not np.all(np.isfinite(sol.y)):
+            raise NumericalError(f"{model.name}: simulation failed near t = {t:.6g} s: {sol.message}")
+        if sol.sol is not None and sol.sol.ts[-1] > sol.sol.ts[0]:
+            ts.extend(sol.sol.ts[1:])
+            interpolants.extend(sol.sol.interpolants)
+        keep = slice(1, None) if t_out and sol.t.size and t_eval is None else slice(None)
+        t_out.append(sol.t[keep])
+        x_out.append(sol.y[:, keep])
+        for i in range(len(user)):
+            for te, ye in zip(sol.t_events[i], sol.y_events[i]):
+                if t_ev[i] and abs(te - t_ev[i][-1]) <= 1e-9 * max(1.0, abs(te)):
+                    continue  # the same crossing seen at both ends of a restart
+                t_ev[i].append(float(te))
+                y_ev[i].append(np.array(ye))
+        if sol.status != 1:
+            break
+        t_end = float(sol.sol.ts[-1])  # the terminal event's time
+        user_stop = any(len(sol.t_events[i]) and user[i].terminal and sol.t_events[i][-1] == t_end
+                        for i in range(len(user)))
+        if user_stop:
+            break
+        fired = next(k for (k, _), ev in zip(sw_events, sol.t_events[len(user):])
+                     if len(ev) and ev[-1] == t_end)
+        t, x = t_end, sol.sol(t_end)
+        if pieces > MAX_RESTARTS:
+            raise NumericalError(f"{model.name}: the actuator switches chatter near t = {t:.6g} s "
+                                 f"({MAX_RESTARTS} solver restarts)")
+    tt = np.concatenate(t_out) if t_out else np.array([t0])
+    xx = np.concatenate(x_out, axis=1) if x_out else x0[:, None]
+    solution = OdeSolution(np.array(ts), interpolants) if interpolants else None
+    u = np.column_stack([command(ti, xi) for ti, xi in zip(tt, xx.T)]) if tt.size else \
         np.zeros((len(model.inputs), 0))
-    return Trajectory(sol.t, sol.y, u, tuple(model.state_names), tuple(model.input_names),
-                      sol.sol, tuple(sol.t_events or ()), tuple(sol.y_events or ()))
+    return Trajectory(tt, xx, u, tuple(model.state_names), tuple(model.input_names), solution,
+                      tuple(np.array(e) for e in t_ev),
+                      tuple(np.array(e).reshape(len(e), x0.size) for e in y_ev), pieces, nfev)
+
+
+def join(parts: Sequence[Trajectory]) -> Trajectory:
+    """One trajectory from consecutive runs (each starting where the previous ended).
+
+    Events are not carried over (their meaning differs per run); the dense solutions are
+    chained into one.
+    """
+    parts = [p for p in parts if p.t.size]
+    if not parts:
+        raise ValueError("nothing to join")
+    ts = [parts[0].solution.ts[0]]
+    interpolants = []
+    t, x, u = [], [], []
+    for i, p in enumerate(parts):
+        if p.solution is not None and p.solution.ts[-1] > p.solution.ts[0]:
+            ts.extend(p.solution.ts[1:])
+            interpolants.extend(p.solution.interpolants)
+        keep = slice(1, None) if i else slice(None)
+        t.append(p.t[keep])
+        x.append(p.x[:, keep])
+        u.append(p.u[:, keep])
+    return Trajectory(np.concatenate(t), np.concatenate(x, axis=1), np.concatenate(u, axis=1),
+                      parts[0].state_names, parts[0].input_names,
+                      OdeSolution(np.array(ts), interpolants), (), (),
+                      sum(p.pieces for p in parts), sum(p.nfev for p in parts))

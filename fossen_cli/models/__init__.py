@@ -16,6 +16,7 @@ KIND_MODULES = {
     "aircraft-linear": "fossen_cli.models.aircraft_linear",
     "state-space": "fossen_cli.models.state_space",
     "ship-abkowitz": "fossen_cli.models.abkowitz",
+    "ship-son-nomoto": "fossen_cli.models.son_nomoto",
 }
 
 

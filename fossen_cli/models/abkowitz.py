@@ -15,12 +15,12 @@ for a turn to starboard (heading increasing), the source's δ is ``sign`` times 
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 
 from fossen_cli.models.actuators import Servo
 from fossen_cli.models.base import Model, Signal
+from fossen_cli.models.polynomial import ForcePolynomials, parse_name
 from fossen_cli.units import ANGLE, to_si
 from fossen_cli.vehicles import Vehicle
 from fossen_cli.vehicles.schema import MapOf, Number, Section
@@ -30,8 +30,7 @@ __all__ = ["KIND", "DESCRIPTION", "SCHEMA", "build", "parse_monomial", "ADDED_MA
 KIND = "ship-abkowitz"
 DESCRIPTION = "nonlinear ship maneuvering model, Abkowitz/Taylor coefficients (prime system)"
 
-_NAME = re.compile(r"^([XYN])(0?)([uvrd]*)$")
-_VARS = "uvrd"
+_VARS = ("u", "v", "r", "d")
 ADDED_MASS = ("Xudot", "Yvdot", "Yrdot", "Nvdot", "Nrdot")
 
 SCHEMA = {
@@ -60,34 +59,29 @@ SCHEMA = {
 
 def parse_monomial(name: str) -> tuple[str, tuple[int, int, int, int]] | None:
     """``'Yvvr'`` → ``('Y', (0, 2, 1, 0))``: force letter and powers of (u, v, r, delta)."""
-    m = _NAME.match(name)
-    if not m:
-        return None
-    letters = m.group(3)
-    return m.group(1), tuple(letters.count(c) for c in _VARS)
+    parsed = parse_name(name, "XYN", _VARS, constant_marker="0")
+    return None if parsed is None else (parsed[0], parsed[1])
 
 
-def _terms(vehicle: Vehicle, coefficients: dict, scale: float):
-    """Per force: exponent matrix (k×4) and coefficient vector (k)."""
-    out = {f: ([], []) for f in "XYN"}
+def _polynomials(vehicle: Vehicle, coefficients: dict, scale: float) -> ForcePolynomials:
+    """The X, Y, N polynomials of the file's coefficients (checked names, scaled values)."""
+    terms = []
     seen: dict = {}
     for name, value in coefficients.items():
-        parsed = parse_monomial(name)
+        parsed = parse_name(name, "XYN", _VARS, constant_marker="0")
         path = ("hydrodynamics", name)
         if parsed is None:
             hint = " (added-mass terms go in added_mass)" if name.endswith("dot") else ""
             raise vehicle.error(path, "not a coefficient name: X, Y or N followed by the letters u, v, "
                                       f"r, d of its monomial (optionally 0 first){hint}")
-        force, powers = parsed
+        force, powers, marked = parsed
         if (force, powers) in seen:
             raise vehicle.error(path, f"same monomial as '{seen[(force, powers)]}'")
         seen[(force, powers)] = name
-        if sum(powers) == 0 and not _NAME.match(name).group(2):
+        if sum(powers) == 0 and not marked:
             raise vehicle.error(path, "a constant term is written with 0 (e.g. 'Y0')")
-        out[force][0].append(powers)
-        out[force][1].append(value * scale)
-    return {f: (np.array(e, dtype=int).reshape(-1, 4), np.array(c, dtype=float))
-            for f, (e, c) in out.items()}
+        terms.append((force, powers, value * scale, name))
+    return ForcePolynomials("XYN", _VARS, terms)
 
 
 def build(vehicle: Vehicle, speed: float | None = None) -> Model:
@@ -111,7 +105,7 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
         raise vehicle.error(("rudder", "sign"), f"must be +1 or -1, got {sign:g}")
     servo = Servo(d["rudder"]["time_constant"], d["rudder"]["max_angle"] * ang,
                   d["rudder"]["max_rate"] * ang)
-    terms = _terms(vehicle, d["hydrodynamics"], scale)
+    forces = _polynomials(vehicle, d["hydrodynamics"], scale)
 
     m11 = m - am["Xudot"]
     m22 = m - am["Yvdot"]
@@ -121,27 +115,16 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
     det = m22 * m33 - m23 * m32
     if m11 <= 0 or det <= 0:
         raise vehicle.error(("mass",), "mass plus added mass is not positive definite")
-    EX, CX = terms["X"]
-    EY, CY = terms["Y"]
-    EN, CN = terms["N"]
-    top = int(max(EX.max(initial=0), EY.max(initial=0), EN.max(initial=0)))
-
-    def forces(up, vp, rp, dp):
-        # powers[k, j] = (variable k)^j; each term is a product of four table entries
-        base = np.array([up, vp, rp, dp])
-        powers = base[:, None] ** np.arange(top + 1)[None, :]
-        idx = np.arange(4)
-        X = CX @ np.prod(powers[idx, EX], axis=1) if CX.size else 0.0
-        Y = CY @ np.prod(powers[idx, EY], axis=1) if CY.size else 0.0
-        N = CN @ np.prod(powers[idx, EN], axis=1) if CN.size else 0.0
-        return X, Y, N
+    servo_rate = servo.rate
+    sqrt, cos, sin = math.sqrt, math.cos, math.sin
 
     def rhs(t, x, u_in):
-        u, v, r, _, _, psi, delta = x
-        U = math.sqrt((U0 + u) ** 2 + v ** 2)
+        # plain floats: this runs thousands of times per maneuver
+        u, v, r, _, _, psi, delta = x.tolist()
+        U = sqrt((U0 + u) ** 2 + v * v)
         X, Y, N = forces(u / U, v / U, r * L / U, sign * delta)
         k = U * U / L
-        c, s = math.cos(psi), math.sin(psi)
+        c, s = cos(psi), sin(psi)
         return np.array([
             X * k / m11,
             (m33 * Y - m23 * N) * k / det,
@@ -149,8 +132,12 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
             c * (U0 + u) - s * v,
             s * (U0 + u) + c * v,
             r,
-            servo.rate(u_in[0], delta),
+            servo_rate(float(u_in[0]), delta),
         ])
+
+    def speed(x) -> float:
+        """Total speed U (m/s) of a state."""
+        return math.hypot(U0 + x[0], x[1])
 
     states = (
         Signal("u", "m/s", description="surge speed perturbation about U0"),
@@ -168,5 +155,7 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
         name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
         condition={"L (m)": L, "U0 (m/s)": U0, "rudder": servo.describe()},
         parameters={"L_m": L, "U0_mps": U0, "servo": servo, "rudder_state": "delta",
-                    "rudder_input": "delta_c", "speed_state": "u", "speed_is_perturbation": True},
+                    "rudder_input": "delta_c", "speed_state": "u", "speed_is_perturbation": True,
+                    "speed": speed, "forces": forces},
+        switches=servo.switches(6, 0),
     )

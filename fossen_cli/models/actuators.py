@@ -2,13 +2,20 @@
 
 The servo follows its (angle-limited) command with a time constant and a rate limit:
 ``rate = clip((clip(cmd, ±max) − actual)/T, ±max_rate)``. The right-hand side is only
-piecewise smooth; maneuvers that drive it hard locate the switches with solve_ivp
-events (see :mod:`fossen_cli.maneuvers`).
+piecewise smooth; :meth:`Servo.switches` gives the surfaces where the rate limit engages
+or releases, which models list in ``Model.switches`` so that
+:func:`fossen_cli.maneuvers.simulate.simulate` restarts the solver on them.
+
+The angle limit acts on the command only (the actual angle approaches the clipped
+command and never passes it), so for the piecewise-constant commands of scripted
+maneuvers it adds no kink inside a run; a controller whose command sweeps continuously
+through the limit should pass the crossing of ``|cmd| = max_angle`` as its own event.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 __all__ = ["Servo"]
@@ -34,6 +41,23 @@ class Servo:
         if self.max_rate is not None:
             rate = min(max(rate, -self.max_rate), self.max_rate)
         return rate
+
+    def switches(self, state: int, command: int) -> tuple[Callable, ...]:
+        """Switching functions ``s(t, x, u)`` of the rate limit for ``x[state]``, ``u[command]``.
+
+        Zero where the unsaturated rate ``(clip(cmd) − actual)/T`` equals ``+max_rate`` or
+        ``−max_rate``; on either side of each surface the servo's rate is smooth.
+        """
+        if self.max_rate is None:
+            return ()
+
+        def upper(t, x, u):
+            return (self.command(u[command]) - x[state]) / self.time_constant - self.max_rate
+
+        def lower(t, x, u):
+            return (self.command(u[command]) - x[state]) / self.time_constant + self.max_rate
+
+        return upper, lower
 
     def clipped(self, cmd: float) -> bool:
         """Whether ``cmd`` exceeds the angle limit (the output should say so)."""

@@ -77,6 +77,10 @@ class Model:
         The exact linear model for kinds that are linear by construction.
     condition : dict
         Operating condition to show (speed, altitude, ... with units in the keys).
+    switches : tuple of callable
+        Functions ``s(t, x, u)`` that are zero exactly where ``rhs`` stops being smooth
+        (an actuator reaching its rate limit); ``maneuvers.simulate`` restarts the solver
+        at each crossing instead of stepping across the kink.
     """
 
     name: str
@@ -91,6 +95,7 @@ class Model:
     linear: control.StateSpace | None = None
     condition: dict[str, Any] = field(default_factory=dict)
     parameters: dict[str, Any] = field(default_factory=dict)
+    switches: tuple[Callable[[float, np.ndarray, np.ndarray], float], ...] = ()
 
     def __post_init__(self) -> None:
         if self.x0 is None:

@@ -1,0 +1,76 @@
+"""Time histories of a maneuver sampled from the dense solution, and argument checks.
+
+The samples are for files and figures only; every figure a maneuver reports comes from
+solver events or the dense solution directly, never from these samples' spacing.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from fossen_cli.errors import InputError
+from fossen_cli.maneuvers.ship import Ship
+from fossen_cli.maneuvers.simulate import Trajectory
+from fossen_cli.units import rad
+
+__all__ = ["TimeHistory", "sample", "SAMPLE_STEP_S", "check_positive", "check_angle", "check_tolerances"]
+
+#: spacing of the CSV/PNG samples (s); exact event instants are added to the grid
+SAMPLE_STEP_S = 0.5
+
+
+@dataclass(frozen=True)
+class TimeHistory:
+    """Samples of a run: time (s), states (rows named as the model's), rudder command, speed.
+
+    Angles in rad and rates in rad/s, as the model computes (the output layer converts).
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    state_names: tuple[str, ...]
+    state_units: tuple[str, ...]
+    rudder_command: np.ndarray
+    speed: np.ndarray
+
+    def state(self, name: str) -> np.ndarray:
+        return self.x[self.state_names.index(name)]
+
+
+def sample(ship: Ship, traj: Trajectory, rudder_command: Callable[[np.ndarray], np.ndarray],
+           extra_times=(), step: float = SAMPLE_STEP_S) -> TimeHistory:
+    """Sample ``traj`` every ``step`` seconds plus at ``extra_times`` (e.g. reversals)."""
+    t0, t1 = float(traj.t[0]), float(traj.t[-1])
+    grid = np.arange(t0, t1, step)
+    t = np.unique(np.concatenate([grid, np.asarray(extra_times, dtype=float), [t1]]))
+    t = t[(t >= t0) & (t <= t1)]
+    x = traj.at(t)
+    speed = np.hypot(*ship.body_velocity(x))
+    model = ship.model
+    return TimeHistory(t, x, tuple(model.state_names), tuple(s.unit for s in model.states),
+                       rudder_command(t), speed)
+
+
+def check_positive(value: float, option: str, unit: str) -> float:
+    """A finite positive option value, else InputError naming the option."""
+    if not math.isfinite(value) or value <= 0:
+        raise InputError(f"{option} must be a positive number of {unit}, got {value:g}")
+    return float(value)
+
+
+def check_angle(value_deg: float, option: str, low_deg: float, high_deg: float, signed: bool) -> float:
+    """An angle option in degrees → radians; magnitude in (low, high], sign allowed if ``signed``."""
+    ok = math.isfinite(value_deg) and low_deg < abs(value_deg) <= high_deg and (signed or value_deg > 0)
+    if not ok:
+        side = "±" if signed else ""
+        raise InputError(f"{option} must be {side}({low_deg:g}, {high_deg:g}] deg, got {value_deg:g}")
+    return rad(float(value_deg))
+
+
+def check_tolerances(rtol: float, atol: float) -> None:
+    if not (0 < rtol < 1e-2 and 0 < atol < 1e-2):
+        raise InputError(f"tolerances must be in (0, 0.01), got rtol = {rtol:g}, atol = {atol:g}")

@@ -1,0 +1,168 @@
+"""What a maneuver needs from a ship model, and the steady straight approach course.
+
+Any model can be maneuvered if it names its rudder (state and command), heading, yaw
+rate, sway and position states and gives its length and a speed function in
+``Model.parameters`` (the ``ship-abkowitz`` and ``ship-son-nomoto`` kinds do);
+:func:`ship_interface` checks that and refuses other kinds with an InputError.
+
+Approach condition (ITTC/IMO practice: the test starts on a steady straight course at the
+approach speed). :func:`approach` solves, with ``scipy.optimize.root``, for every state
+that is not a pure integrator (position, heading) and the rudder command such that all
+their derivatives vanish and the yaw rate is zero. For a symmetric hull this gives the
+rudder amidships; a hull with asymmetry terms (the Mariner's Y0, N0, ...) needs a small
+*neutral helm* and a small drift angle to hold the straight course, and that is where
+the ship starts. Where the model has a propulsion command (the container's shaft speed),
+it is solved for as well, with the extra condition that the speed equals the approach
+speed; a model without one (the Mariner's surge equation is written about its nominal
+speed) runs at the speed its equilibrium gives.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import root
+
+from fossen_cli.errors import InputError, NumericalError
+from fossen_cli.models.actuators import Servo
+from fossen_cli.models.base import Model
+
+__all__ = ["Ship", "Approach", "ship_interface", "approach", "MANEUVER_KINDS"]
+
+#: shown when a model cannot maneuver
+MANEUVER_KINDS = ("ship-abkowitz", "ship-son-nomoto")
+
+
+@dataclass(frozen=True)
+class Ship:
+    """Indices and data of a maneuverable model."""
+
+    model: Model
+    L_m: float
+    servo: Servo
+    rudder_state: int
+    rudder_input: int
+    heading: int
+    yaw_rate: int
+    north: int
+    east: int
+    surge: int
+    sway: int
+    roll: int | None
+    propulsion_input: int | None
+    speed_is_perturbation: bool
+    U0_mps: float
+
+    def speed(self, x: np.ndarray) -> float:
+        """Total speed U (m/s)."""
+        return float(self.model.parameters["speed"](x))
+
+    def body_velocity(self, x) -> tuple:
+        """Total surge and sway velocity (m/s), arrays or floats."""
+        u = x[self.surge] + (self.U0_mps if self.speed_is_perturbation else 0.0)
+        return u, x[self.sway]
+
+
+def ship_interface(model: Model, maneuver: str) -> Ship:
+    """The maneuvering interface of ``model``; InputError if its kind cannot do ``maneuver``."""
+    p = model.parameters
+    names = model.state_names
+    inputs = model.input_names
+    wanted = {"heading": "psi", "yaw_rate": "r", "north": "x", "east": "y", "surge": "u", "sway": "v"}
+    ok = all(k in p for k in ("L_m", "servo", "rudder_state", "rudder_input", "speed", "U0_mps"))
+    ok = ok and p.get("rudder_state") in names and p.get("rudder_input") in inputs
+    ok = ok and all(v in names for v in wanted.values())
+    if not ok:
+        vehicle = p.get("vehicle")
+        where = f"{vehicle.file}: " if vehicle is not None else ""
+        raise InputError(f"{where}kind '{model.kind}' cannot do a {maneuver}: it has no rudder, heading "
+                         f"and track (maneuvering kinds: {', '.join(MANEUVER_KINDS)})")
+    roll = p.get("roll_state")
+    prop = p.get("propulsion_input")
+    return Ship(
+        model=model, L_m=float(p["L_m"]), servo=p["servo"],
+        rudder_state=names.index(p["rudder_state"]), rudder_input=inputs.index(p["rudder_input"]),
+        roll=names.index(roll) if roll in names else None,
+        propulsion_input=inputs.index(prop) if prop in inputs else None,
+        speed_is_perturbation=bool(p.get("speed_is_perturbation", False)), U0_mps=float(p["U0_mps"]),
+        **{k: names.index(v) for k, v in wanted.items()},
+    )
+
+
+@dataclass(frozen=True)
+class Approach:
+    """The steady straight course a maneuver starts from.
+
+    Attributes
+    ----------
+    x0, u0 : ndarray
+        State (position and heading zero) and inputs holding the course.
+    speed_mps : float
+        Total speed U.
+    neutral_helm_rad : float
+        Rudder angle holding the course (+ to starboard); 0 for a symmetric hull.
+    drift_angle_rad : float
+        Sideslip atan2(v, u) on the course.
+    propulsion : float or None
+        The propulsion command (the container's shaft speed, rpm), if the model has one.
+    """
+
+    x0: np.ndarray
+    u0: np.ndarray
+    speed_mps: float
+    neutral_helm_rad: float
+    drift_angle_rad: float
+    propulsion: float | None
+
+
+def approach(ship: Ship) -> Approach:
+    """Solve for the steady straight course at the approach speed (see module notes).
+
+    Raises
+    ------
+    NumericalError
+        When no straight-course equilibrium is found.
+    """
+    model = ship.model
+    dyn = [i for i, s in enumerate(model.states) if s.role != "integrator"]
+    free_u = [ship.rudder_input] + ([ship.propulsion_input] if ship.propulsion_input is not None else [])
+    x_base = np.array(model.x0, dtype=float)
+    x_base[[ship.north, ship.east, ship.heading]] = 0.0
+    u_base = np.array(model.u0, dtype=float)
+    nd = len(dyn)
+
+    def unpack(z):
+        x, u = x_base.copy(), u_base.copy()
+        x[dyn] = z[:nd]
+        u[free_u] = z[nd:]
+        return x, u
+
+    def residual(z):
+        x, u = unpack(z)
+        f = model.f(0.0, x, u)
+        res = [f[i] for i in dyn] + [x[ship.yaw_rate]]
+        if ship.propulsion_input is not None:
+            res.append(ship.speed(x) - ship.U0_mps)
+        return np.array(res)
+
+    z0 = np.concatenate([x_base[dyn], u_base[free_u]])
+    try:
+        with np.errstate(over="raise", invalid="raise"):
+            sol = root(residual, z0, method="hybr", options={"xtol": 1e-13})
+    except (FloatingPointError, ZeroDivisionError, ValueError, OverflowError) as exc:
+        raise NumericalError(f"{model.name}: no steady straight course found ({exc})") from None
+    x, u = unpack(sol.x)
+    res = residual(sol.x)
+    if not sol.success and not np.all(np.abs(res) < 1e-10):
+        raise NumericalError(f"{model.name}: no steady straight course found "
+                             f"({sol.message.strip()}; residual {np.max(np.abs(res)):.3g})")
+    if np.max(np.abs(res)) > 1e-8:
+        raise NumericalError(f"{model.name}: straight-course residual {np.max(np.abs(res)):.3g} too large")
+    ub, vb = ship.body_velocity(x)
+    return Approach(
+        x0=x, u0=u, speed_mps=ship.speed(x), neutral_helm_rad=float(x[ship.rudder_state]),
+        drift_angle_rad=float(math.atan2(vb, ub)),
+        propulsion=float(u[ship.propulsion_input]) if ship.propulsion_input is not None else None,
+    )

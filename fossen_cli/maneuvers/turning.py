@@ -1,0 +1,178 @@
+"""The turning-circle maneuver: rudder to A at execute and held.
+
+Definitions (ITTC / IMO MSC.137(76)); positions and heading change are measured from the
+position and heading at rudder execute (t = 0), along (advance) and across (transfer)
+the approach heading; a positive rudder turns to starboard, a negative one to port:
+
+* advance / transfer: along / across the approach heading when the heading has changed
+  by 90 deg; tactical diameter: across it at 180 deg. The 90 and 180 deg instants are
+  solve_ivp events, the positions the event states (no sample-rate dependence);
+* steady turn, taken at the end of the run: speed U, yaw rate r, drift angle
+  β = atan2(v, u) (reported as its magnitude, sign in ``sideslip_rad``), diameter 2U/|r|;
+* fitted diameter: least-squares circle (scipy.optimize.least_squares, geometric
+  distance) through the track over the last full turn (at least from 180 deg heading
+  change on), sampled from the dense solution;
+* the turn is called steady when |r| over that arc varies by less than 0.5 % and the two
+  diameters agree within 0.5 %; otherwise the result says so (``steady`` false).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from fossen_cli.errors import InputError, NumericalError
+from fossen_cli.maneuvers.history import TimeHistory, check_angle, check_positive, check_tolerances, sample
+from fossen_cli.maneuvers.ship import Approach, approach, ship_interface
+from fossen_cli.maneuvers.simulate import DEFAULT_ATOL, DEFAULT_RTOL, simulate
+from fossen_cli.models.base import Model
+from fossen_cli.units import deg
+
+__all__ = ["TurnResult", "turning_circle", "STEADY_TOLERANCE"]
+
+#: relative spread of |r| over the fit arc, and fit-vs-2U/r disagreement, called steady
+STEADY_TOLERANCE = 0.005
+
+
+@dataclass(frozen=True)
+class TurnResult:
+    """Figures of a turning-circle run (SI units, angles in rad, times from execute)."""
+
+    vehicle: str
+    kind: str
+    rudder_rad: float
+    rudder_applied_rad: float
+    rudder_clipped: bool
+    rudder_limit_rad: float
+    duration_s: float
+    L_m: float
+    approach: Approach
+    side: str
+    advance_m: float
+    transfer_m: float
+    tactical_diameter_m: float
+    time_to_90_s: float
+    time_to_180_s: float
+    position_90_m: tuple[float, float]
+    position_180_m: tuple[float, float]
+    steady_turning_diameter_m: float
+    fitted_diameter_m: float
+    fitted_centre_m: tuple[float, float]
+    fit_window_s: tuple[float, float]
+    steady_speed_mps: float
+    speed_loss_pct: float
+    steady_yaw_rate_rad_s: float
+    drift_angle_rad: float
+    sideslip_rad: float
+    steady_roll_rad: float | None
+    steady: bool
+    yaw_rate_spread: float
+    history: TimeHistory
+    rtol: float
+    atol: float
+    solver_pieces: int
+    nfev: int
+
+
+def _fit_circle(xs: np.ndarray, ys: np.ndarray, guess: tuple[float, float, float]):
+    """Geometric least-squares circle: centre (a, b) and radius R."""
+    def residual(p):
+        return np.hypot(xs - p[0], ys - p[1]) - p[2]
+
+    fit = least_squares(residual, np.array(guess), x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14)
+    if not fit.success:
+        raise NumericalError(f"circle fit of the steady turn failed: {fit.message}")
+    return float(fit.x[0]), float(fit.x[1]), abs(float(fit.x[2]))
+
+
+def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
+                   rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL) -> TurnResult:
+    """Run a turning circle with rudder ``rudder_rad`` (+ starboard) and measure it.
+
+    Raises
+    ------
+    InputError
+        Bad arguments, a model that cannot maneuver, or a run too short to reach 180 deg.
+    NumericalError
+        No straight approach course, the simulation or the circle fit failed.
+    """
+    ship = ship_interface(model, "turning circle")
+    check_angle(float(deg(rudder_rad)), "--rudder", 0.0, 90.0, signed=True)
+    check_positive(duration_s, "--duration", "s")
+    check_tolerances(rtol, atol)
+    app = approach(ship)
+    servo = ship.servo
+    applied = servo.command(rudder_rad)
+    side = 1.0 if rudder_rad > 0 else -1.0
+    ipsi = ship.heading
+    u_cmd = app.u0.copy()
+    u_cmd[ship.rudder_input] = applied
+
+    def heading_mark(angle):
+        def mark(t, x):
+            return side * x[ipsi] - angle
+        mark.direction = 1.0
+        return mark
+
+    traj = simulate(model, lambda t, x: u_cmd, (0.0, duration_s), app.x0,
+                    events=[heading_mark(math.pi / 2), heading_mark(math.pi)], rtol=rtol, atol=atol)
+    if traj.t_events[1].size == 0:
+        reached = float(deg(side * traj.x[ipsi, -1]))
+        raise InputError(f"{model.name}: heading changed only {reached:.1f} deg in --duration "
+                         f"{duration_s:g} s; a turning circle needs 180 deg (use a longer --duration)")
+    t90, x90 = float(traj.t_events[0][0]), traj.y_events[0][0]
+    t180, x180 = float(traj.t_events[1][0]), traj.y_events[1][0]
+    ix, iy = ship.north, ship.east
+    c0, s0 = math.cos(app.x0[ipsi]), math.sin(app.x0[ipsi])
+
+    def along_across(x):
+        dn, de = x[ix] - app.x0[ix], x[iy] - app.x0[iy]
+        return dn * c0 + de * s0, -dn * s0 + de * c0
+
+    adv, tr = along_across(x90)
+    _, td = along_across(x180)
+
+    x_end = traj.x[:, -1]
+    U = ship.speed(x_end)
+    r = float(x_end[ship.yaw_rate])
+    ub, vb = ship.body_velocity(x_end)
+    beta = math.atan2(vb, ub)
+    D_rate = 2.0 * U / abs(r)
+
+    # fit arc: the last full turn, but not before the 180 deg mark
+    psi_end = side * x_end[ipsi]
+    psi_start = max(psi_end - 2 * math.pi, math.pi)
+    t_grid = np.linspace(t180, duration_s, 2001)
+    psi_grid = side * traj.at(t_grid)[ipsi]
+    t_fit0 = float(np.interp(psi_start, psi_grid, t_grid))
+    tf = np.linspace(t_fit0, duration_s, 400)
+    xf = traj.at(tf)
+    R_guess = D_rate / 2
+    # centre guess: to the turning side of the last point, one radius away
+    psi_e = x_end[ipsi]
+    guess = (x_end[ix] - side * R_guess * math.sin(psi_e), x_end[iy] + side * R_guess * math.cos(psi_e),
+             R_guess)
+    a, b, R = _fit_circle(xf[ix], xf[iy], guess)
+    rates = np.abs(xf[ship.yaw_rate])
+    spread = float((rates.max() - rates.min()) / rates.max())
+    steady = spread < STEADY_TOLERANCE and abs(2 * R - D_rate) < STEADY_TOLERANCE * D_rate
+
+    history = sample(ship, traj, lambda ts: np.full(np.shape(ts), applied), extra_times=(t90, t180))
+    roll = float(x_end[ship.roll]) if ship.roll is not None else None
+    return TurnResult(
+        vehicle=model.name, kind=model.kind, rudder_rad=rudder_rad, rudder_applied_rad=applied,
+        rudder_clipped=servo.clipped(rudder_rad), rudder_limit_rad=servo.max_angle,
+        duration_s=duration_s, L_m=ship.L_m, approach=app, side="starboard" if side > 0 else "port",
+        advance_m=adv, transfer_m=abs(tr), tactical_diameter_m=abs(td), time_to_90_s=t90,
+        time_to_180_s=t180, position_90_m=(float(x90[ix]), float(x90[iy])),
+        position_180_m=(float(x180[ix]), float(x180[iy])),
+        steady_turning_diameter_m=D_rate, fitted_diameter_m=2 * R, fitted_centre_m=(a, b),
+        fit_window_s=(t_fit0, duration_s), steady_speed_mps=U,
+        speed_loss_pct=100.0 * (1.0 - U / app.speed_mps), steady_yaw_rate_rad_s=r,
+        drift_angle_rad=abs(beta), sideslip_rad=beta, steady_roll_rad=roll, steady=steady,
+        yaw_rate_spread=spread, history=history, rtol=rtol, atol=atol, solver_pieces=traj.pieces,
+        nfev=traj.nfev,
+    )

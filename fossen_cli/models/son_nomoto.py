@@ -1,0 +1,270 @@
+"""Son & Nomoto nonlinear 4-DOF maneuvering model: surge, sway, roll, yaw with propeller,
+rudder and shaft dynamics (seed 7.4.1; equations as in ``../shared/reference/container.md``).
+
+The hull forces X, Y, K, N are polynomials whose coefficient names spell their monomials
+in the primed states u', v', r', p' and the roll angle φ (``Yvvphi`` → v'²φ, ``Kp`` → p');
+any set of such names is accepted. The propeller (thrust from a linear KT(J) curve), the
+rudder normal force (with propeller-race and hull-interaction factors), the Coriolis
+terms and the roll restoring moment are the model's physics, with every number taken
+from the vehicle file.
+
+Prime system with the instantaneous speed U = sqrt(u² + v²) (u is the *total* surge
+speed here): u' = u/U, v' = v/U, r' = rL/U, p' = pL/U; forces over ½ρL²U², moments
+over ½ρL³U².
+
+States x = [u, v, r, x, y, psi, p, phi, delta, n] (m/s, rad/s, m, rad, rpm), inputs
+[delta_c, n_c] (rad, rpm). The rudder is positive to starboard (heading increasing); the
+source's δ is ``rudder.sign`` times it (+1 for the bundled ship). The shaft follows
+``n' = (n_c − n)/Tm`` with ``Tm = numerator/n`` above a threshold speed and a constant
+below it; ``|n_c|`` is clipped to the shaft limit.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from fossen_cli.errors import InputError
+from fossen_cli.models.actuators import Servo
+from fossen_cli.models.base import Model, Signal
+from fossen_cli.models.polynomial import ForcePolynomials, parse_name
+from fossen_cli.units import ANGLE, ROTATION, to_si
+from fossen_cli.vehicles import Vehicle
+from fossen_cli.vehicles.schema import MapOf, Number, Section, Vector
+
+__all__ = ["KIND", "DESCRIPTION", "SCHEMA", "build", "HULL_VARIABLES"]
+
+KIND = "ship-son-nomoto"
+DESCRIPTION = "Son & Nomoto 4-DOF ship model with roll, propeller, rudder and shaft dynamics"
+
+#: variables the hull coefficient names are spelled in
+HULL_VARIABLES = ("u", "v", "r", "p", "phi")
+
+_MASS = ("m", "mx", "my", "Ix", "Iz", "Jx", "Jz", "alpha_y", "lx", "ly")
+
+SCHEMA = {
+    "main": Section(fields={
+        "L": Number(positive=True, doc="length between perpendiculars (length unit)"),
+        "U0": Number(positive=True, doc="approach speed (length unit/s); the shaft speed is solved for"),
+        "displacement": Number(positive=True, doc="volume displacement (length unit^3)"),
+        "GM": Number(doc="metacentric height (length unit)"),
+        "rho": Number(positive=True, doc="water density (kg/m^3)"),
+        "g": Number(positive=True, doc="acceleration of gravity (length unit/s^2)"),
+    }),
+    "mass": Section(fields={k: Number() for k in _MASS},
+                    doc="nondimensional masses, added masses, inertias and arms (prime system)"),
+    "hull": MapOf(value=Number(), doc="coefficient name -> value; the name spells the monomial "
+                                      "in u, v, r, p, phi (e.g. Yvvphi)"),
+    "propeller": Section(fields={
+        "diameter": Number(positive=True, doc="propeller diameter D (length unit)"),
+        "thrust_deduction": Number(doc="thrust deduction t"),
+        "wake_fraction": Number(doc="wake fraction wp"),
+        "tau": Number(doc="wake change with sway and yaw"),
+        "xp": Number(doc="propeller position over L"),
+        "cpv": Number(doc="wake change with v'"),
+        "cpr": Number(doc="wake change with r'"),
+        "KT": Vector(length=2, doc="thrust coefficient KT = KT[0] + KT[1] J"),
+    }),
+    "rudder": Section(fields={
+        "area": Number(positive=True, doc="rudder area AR (length unit^2)"),
+        "aspect_ratio": Number(positive=True, doc="rudder aspect ratio"),
+        "normal_force": Vector(length=2, doc="[a, b]: normal-force slope a*Delta/(Delta + b)"),
+        "kk": Number(doc="propeller-race factor"),
+        "epsilon": Number(doc="ratio of rudder to propeller inflow"),
+        "xR": Number(doc="rudder position over L"),
+        "gamma": Number(doc="rudder inflow: vR = gamma v + cRr r + cRrrr r^3 + cRrrv r^2 v"),
+        "cRr": Number(), "cRrrr": Number(), "cRrrv": Number(),
+        "cRX": Number(doc="rudder drag factor in surge"),
+        "aH": Number(doc="hull force induced by the rudder"),
+        "zR": Number(doc="rudder force arm in roll over L"),
+        "xH": Number(doc="position of the induced hull force over L"),
+        "time_constant": Number(positive=True, doc="servo time constant (s)"),
+        "max_angle": Number(positive=True, doc="rudder angle limit (angle unit)"),
+        "max_rate": Number(positive=True, doc="rudder rate limit (angle unit/s)"),
+        "sign": Number(required=False, default=1.0, doc="source delta = sign * tool rudder (+1 or -1)"),
+    }),
+    "shaft": Section(fields={
+        "max_speed_rpm": Number(positive=True, doc="shaft speed limit (rpm)"),
+        "time_constant_numerator_rev": Number(positive=True, doc="Tm = this / n (n in rev/s)"),
+        "threshold_rev_s": Number(positive=True, doc="below this shaft speed Tm is constant"),
+        "slow_time_constant_s": Number(positive=True, doc="Tm below the threshold (s)"),
+    }),
+}
+
+
+def _hull(vehicle: Vehicle, coefficients: dict) -> ForcePolynomials:
+    terms = []
+    seen: dict = {}
+    for name, value in coefficients.items():
+        parsed = parse_name(name, "XYKN", HULL_VARIABLES)
+        path = ("hull", name)
+        if parsed is None or sum(parsed[1]) == 0:
+            raise vehicle.error(path, "not a coefficient name: X, Y, K or N followed by the variables "
+                                      "u, v, r, p, phi of its monomial (e.g. Yvvphi)")
+        force, powers, _ = parsed
+        if (force, powers) in seen:
+            raise vehicle.error(path, f"same monomial as '{seen[(force, powers)]}'")
+        seen[(force, powers)] = name
+        terms.append((force, powers, value, name))
+    return ForcePolynomials("XYKN", HULL_VARIABLES, terms)
+
+
+def build(vehicle: Vehicle, speed: float | None = None) -> Model:
+    """Build the Son & Nomoto model of a checked ``ship-son-nomoto`` vehicle.
+
+    Parameters
+    ----------
+    speed : float, optional
+        Approach speed in m/s replacing the file's ``main.U0``. The shaft speed that
+        holds it on a straight course is solved for (``parameters['propulsion_for_speed']``).
+    """
+    d = vehicle.data
+    ang = ANGLE[vehicle.units["angle"]]
+    lu = vehicle.units["length"]
+    L = to_si(d["main"]["L"], "length", lu)
+    U0 = to_si(d["main"]["U0"], "length", lu) if speed is None else float(speed)
+    metre = to_si(1.0, "length", lu)
+    nabla = d["main"]["displacement"] * metre ** 3
+    GMp = to_si(d["main"]["GM"], "length", lu) / L
+    rho, grav = d["main"]["rho"], to_si(d["main"]["g"], "length", lu)
+    ms = d["mass"]
+    m, mx, my = ms["m"], ms["mx"], ms["my"]
+    m11 = m + mx
+    m22 = m + my
+    m32 = -my * ms["ly"]
+    m42 = my * ms["alpha_y"]
+    m33 = ms["Ix"] + ms["Jx"]
+    m44 = ms["Iz"] + ms["Jz"]
+    det = m22 * m33 * m44 - m32 ** 2 * m44 - m42 ** 2 * m33
+    if m11 <= 0 or m33 <= 0 or m44 <= 0 or det <= 0:
+        raise vehicle.error(("mass",), "mass plus added mass is not positive definite")
+    lx_mx = mx * ms["lx"]
+    hull = _hull(vehicle, d["hull"])
+
+    pr = d["propeller"]
+    D = to_si(pr["diameter"], "length", lu)
+    t_ded, wp, tau, xp, cpv, cpr = (pr[k] for k in ("thrust_deduction", "wake_fraction", "tau", "xp",
+                                                    "cpv", "cpr"))
+    KT0, KT1 = (float(c) for c in pr["KT"])
+    rd = d["rudder"]
+    sign = rd["sign"]
+    if sign not in (-1.0, 1.0):
+        raise vehicle.error(("rudder", "sign"), f"must be +1 or -1, got {sign:g}")
+    a_fn, b_fn = (float(c) for c in rd["normal_force"])
+    AR = rd["area"] * metre ** 2
+    lam = rd["aspect_ratio"]
+    fn_gain = a_fn * lam / (lam + b_fn) * AR / L ** 2
+    kk, eps, xR, gam = rd["kk"], rd["epsilon"], rd["xR"], rd["gamma"]
+    cRr, cRrrr, cRrrv, cRX = rd["cRr"], rd["cRrrr"], rd["cRrrv"], rd["cRX"]
+    aH, zR, xH = rd["aH"], rd["zR"], rd["xH"]
+    servo = Servo(rd["time_constant"], rd["max_angle"] * ang, rd["max_rate"] * ang)
+    sh = d["shaft"]
+    rps_per_rpm = ROTATION["rpm"]
+    n_max = to_si(sh["max_speed_rpm"], "rotation", "rpm")  # rev/s
+    tm_num, n_thr, tm_slow = (sh["time_constant_numerator_rev"], sh["threshold_rev_s"],
+                              sh["slow_time_constant_s"])
+    thrust_gain = 2.0 * D ** 4 / L ** 2  # T' = thrust_gain/U² · KT n|n|
+    weight = rho * grav * nabla  # W' = weight / (½ρL²U²)
+    yaw_fn = xR + aH * xH
+    servo_rate = servo.rate
+    sqrt, sin, cos, atan = math.sqrt, math.sin, math.cos, math.atan
+
+    def rhs(t, x, u_in):
+        uu, vv, rr, _, _, psi, pp, phi, delta, n_rpm = x.tolist()
+        dc, nc_rpm = float(u_in[0]), float(u_in[1])
+        U = sqrt(uu * uu + vv * vv)
+        u, v, r, p = uu / U, vv / U, rr * L / U, pp * L / U
+        n = n_rpm * rps_per_rpm
+        ds = sign * delta
+        # propeller and rudder
+        vR = gam * v + cRr * r + cRrrr * r ** 3 + cRrrv * r * r * v
+        uP = u * ((1.0 - wp) + tau * ((v + xp * r) ** 2 + cpv * v + cpr * r))
+        J = uP * U / (n * D)
+        KT = KT0 + KT1 * J
+        uR = uP * eps * sqrt(1.0 + 8.0 * kk * KT / (math.pi * J * J))
+        alphaR = ds + atan(vR / uR)
+        FN = -fn_gain * (uR * uR + vR * vR) * sin(alphaR)
+        T = thrust_gain / (U * U) * KT * n * abs(n)
+        hX, hY, hK, hN = hull(u, v, r, p, phi)
+        cd, sd = cos(ds), sin(ds)
+        X = hX + (1.0 - t_ded) * T + cRX * FN * sd + (m + my) * v * r
+        Y = hY + (1.0 + aH) * FN * cd - (m + mx) * u * r
+        K = hK - (1.0 + aH) * zR * FN * cd + lx_mx * u * r - weight / (0.5 * rho * L * L * U * U) * GMp * phi
+        N = hN + yaw_fn * FN * cd
+        k1, k2 = U * U / L, U * U / (L * L)
+        # shaft
+        nc = min(max(nc_rpm * rps_per_rpm, -n_max), n_max)
+        Tm = tm_num / n if n > n_thr else tm_slow
+        cpsi, spsi, cphi = cos(psi), sin(psi), cos(phi)
+        return np.array([
+            X * k1 / m11,
+            (m33 * m44 * Y - m32 * m44 * K - m42 * m33 * N) / det * k1,
+            (-m42 * m33 * Y + m32 * m42 * K + N * (m22 * m33 - m32 ** 2)) / det * k2,
+            (cpsi * u - spsi * cphi * v) * U,
+            (spsi * u + cpsi * cphi * v) * U,
+            cphi * r * U / L,
+            (-m32 * m44 * Y + K * (m22 * m44 - m42 ** 2) + m32 * m42 * N) / det * k2,
+            p * U / L,
+            servo_rate(dc, delta),
+            (nc - n) / Tm / rps_per_rpm,
+        ])
+
+    def speed(x) -> float:
+        """Total speed U (m/s) of a state."""
+        return math.hypot(x[0], x[1])
+
+    def propulsion_for_speed(U: float) -> float:
+        """Shaft speed (rpm) holding ``U`` on a straight course with the rudder amidships.
+
+        The surge balance ``u' = 0`` at v = r = p = phi = delta = 0 is solved for n with
+        brentq, between the shaft speed of zero thrust (KT = 0) and the shaft limit.
+        """
+        def surge(n_rpm):
+            x = np.zeros(10)
+            x[0], x[9] = U, n_rpm
+            return rhs(0.0, x, np.array([0.0, n_rpm]))[0]
+
+        j_zero = -KT0 / KT1 if KT1 < 0 else math.inf
+        lo = (1.0 - wp) * U / (j_zero * D) / rps_per_rpm * (1 + 1e-9) if math.isfinite(j_zero) else 1e-6
+        hi = n_max / rps_per_rpm
+        if not lo < hi or surge(hi) < 0:
+            raise InputError(f"{vehicle.file}: approach speed {U:g} m/s needs a shaft speed above the "
+                             f"limit {hi:g} rpm")
+        return float(brentq(surge, lo, hi, xtol=1e-12, rtol=1e-14))
+
+    n0 = propulsion_for_speed(U0)
+    states = (
+        Signal("u", "m/s", description="surge speed"),
+        Signal("v", "m/s", description="sway speed"),
+        Signal("r", "rad/s", description="yaw rate"),
+        Signal("x", "m", role="integrator", description="north position"),
+        Signal("y", "m", role="integrator", description="east position"),
+        Signal("psi", "rad", role="integrator", description="heading"),
+        Signal("p", "rad/s", description="roll rate"),
+        Signal("phi", "rad", description="roll angle"),
+        Signal("delta", "rad", role="actuator", limits=(-servo.max_angle, servo.max_angle),
+               rate_limit=servo.max_rate, description=f"rudder angle, + to starboard; {servo.describe()}"),
+        Signal("n", "rpm", role="actuator", limits=(-n_max / rps_per_rpm, n_max / rps_per_rpm),
+               description="shaft speed, first order with speed-dependent time constant"),
+    )
+    inputs = (
+        Signal("delta_c", "rad", role="command", limits=(-servo.max_angle, servo.max_angle),
+               description="rudder command, + turns to starboard"),
+        Signal("n_c", "rpm", role="command", limits=(-n_max / rps_per_rpm, n_max / rps_per_rpm),
+               description="shaft speed command"),
+    )
+    x0 = np.zeros(10)
+    x0[0], x0[9] = U0, n0
+    return Model(
+        name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
+        x0=x0, u0=np.array([0.0, n0]),
+        condition={"L (m)": L, "U0 (m/s)": U0, "shaft speed at U0 (rpm)": n0, "rudder": servo.describe()},
+        parameters={"L_m": L, "U0_mps": U0, "servo": servo, "rudder_state": "delta",
+                    "rudder_input": "delta_c", "speed_state": "u", "speed_is_perturbation": False,
+                    "speed": speed, "propulsion_input": "n_c", "propulsion_state": "n",
+                    "propulsion_for_speed": propulsion_for_speed, "roll_state": "phi", "forces": hull},
+        # the rudder's rate limit, and the shaft's change of time-constant law
+        switches=servo.switches(8, 0) + (lambda t, x, u: x[9] * rps_per_rpm - n_thr,),
+    )
