@@ -124,6 +124,54 @@ def modes(vehicle: VehicleArg, as_json: JsonOpt = False, out: OutOpt = None) -> 
     _emit(as_json, modes_json(result), modes_text(result) if not as_json else "")
 
 
+RudderOpt = "rudder angle A (deg), absolute; + to starboard (heading increasing), - to port"
+SpeedOpt = Annotated[float | None, typer.Option(
+    "--speed", help="approach speed U (m/s); default: the vehicle file's nominal speed")]
+
+
+@app.command()
+@_reports_errors
+def zigzag(
+    vehicle: VehicleArg,
+    rudder: Annotated[float, typer.Option(help=RudderOpt + "; first rudder side")] = 20.0,
+    heading: Annotated[float, typer.Option(help="check heading B (deg), 0 < B <= 90")] = 20.0,
+    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")] = 600.0,
+    speed: SpeedOpt = None,
+    as_json: JsonOpt = False,
+    out: OutOpt = None,
+) -> None:
+    """A/B zigzag test: reversals, overshoots, initial turning time, period, speed loss."""
+    from fossen_cli.maneuvers import run_zigzag
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.output.maneuvers import zigzag_csv, zigzag_json, zigzag_png, zigzag_text
+
+    result = run_zigzag(vehicle, rudder, heading, duration, speed)
+    if out is not None:
+        write_outputs(out, {"zigzag.csv": zigzag_csv(result), "zigzag.png": zigzag_png(result)})
+    _emit(as_json, zigzag_json(result), zigzag_text(result) if not as_json else "")
+
+
+@app.command()
+@_reports_errors
+def turn(
+    vehicle: VehicleArg,
+    rudder: Annotated[float, typer.Option(help=RudderOpt)] = 35.0,
+    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")] = 700.0,
+    speed: SpeedOpt = None,
+    as_json: JsonOpt = False,
+    out: OutOpt = None,
+) -> None:
+    """Turning circle: advance, transfer, tactical and steady diameters, speed loss, drift angle."""
+    from fossen_cli.maneuvers import run_turn
+    from fossen_cli.output.files import write_outputs
+    from fossen_cli.output.maneuvers import turn_csv, turn_json, turn_png, turn_text
+
+    result = run_turn(vehicle, rudder, duration, speed)
+    if out is not None:
+        write_outputs(out, {"turn.csv": turn_csv(result), "turn.png": turn_png(result)})
+    _emit(as_json, turn_json(result), turn_text(result) if not as_json else "")
+
+
 def main() -> None:
     """Console-script entry point."""
     app()

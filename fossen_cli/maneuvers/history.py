@@ -25,9 +25,12 @@ SAMPLE_STEP_S = 0.5
 
 @dataclass(frozen=True)
 class TimeHistory:
-    """Samples of a run: time (s), states (rows named as the model's), rudder command, speed.
+    """Samples of a run: time (s), states (rows named as the model's), rudder command,
+    total surge velocity and speed (m/s).
 
     Angles in rad and rates in rad/s, as the model computes (the output layer converts).
+    ``surge`` is the total surge velocity also for models whose surge state is a
+    perturbation about the nominal speed.
     """
 
     t: np.ndarray
@@ -35,6 +38,7 @@ class TimeHistory:
     state_names: tuple[str, ...]
     state_units: tuple[str, ...]
     rudder_command: np.ndarray
+    surge: np.ndarray
     speed: np.ndarray
 
     def state(self, name: str) -> np.ndarray:
@@ -49,16 +53,16 @@ def sample(ship: Ship, traj: Trajectory, rudder_command: Callable[[np.ndarray], 
     t = np.unique(np.concatenate([grid, np.asarray(extra_times, dtype=float), [t1]]))
     t = t[(t >= t0) & (t <= t1)]
     x = traj.at(t)
-    speed = np.hypot(*ship.body_velocity(x))
+    surge, sway = ship.body_velocity(x)
     model = ship.model
     return TimeHistory(t, x, tuple(model.state_names), tuple(s.unit for s in model.states),
-                       rudder_command(t), speed)
+                       rudder_command(t), surge, np.hypot(surge, sway))
 
 
 def check_positive(value: float, option: str, unit: str) -> float:
     """A finite positive option value, else InputError naming the option."""
     if not math.isfinite(value) or value <= 0:
-        raise InputError(f"{option} must be a positive number of {unit}, got {value:g}")
+        raise InputError(f"{option} must be positive ({unit}), got {value:g}")
     return float(value)
 
 

@@ -118,8 +118,10 @@ def simulate(
     x0 = np.array(model.x0 if x0 is None else x0, dtype=float)
     t0, tf = float(t_span[0]), float(t_span[1])
 
+    rhs = model.rhs  # model.f without the method call: this is the innermost loop
+
     def fun(t, x):
-        return model.f(t, x, command(t, x))
+        return rhs(t, x, command(t, x))
 
     user = [_as_event(e, bool(getattr(e, "terminal", False)), float(getattr(e, "direction", 0.0)))
             for e in events]

@@ -116,13 +116,14 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
     if m11 <= 0 or det <= 0:
         raise vehicle.error(("mass",), "mass plus added mass is not positive definite")
     servo_rate = servo.rate
+    xyn = forces.evaluate
     sqrt, cos, sin = math.sqrt, math.cos, math.sin
 
     def rhs(t, x, u_in):
         # plain floats: this runs thousands of times per maneuver
         u, v, r, _, _, psi, delta = x.tolist()
         U = sqrt((U0 + u) ** 2 + v * v)
-        X, Y, N = forces(u / U, v / U, r * L / U, sign * delta)
+        X, Y, N = xyn(u / U, v / U, r * L / U, sign * delta)
         k = U * U / L
         c, s = cos(psi), sin(psi)
         return np.array([

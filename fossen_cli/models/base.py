@@ -9,10 +9,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import control
 import numpy as np
+
+if TYPE_CHECKING:  # python-control takes ~1 s to import; models that are not linear never need it
+    import control
 
 __all__ = ["Signal", "Subsystem", "Model", "STATE_ROLES", "linear_rhs"]
 

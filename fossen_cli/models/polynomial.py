@@ -80,7 +80,8 @@ class ForcePolynomials:
         One per coefficient.
 
     Calling the object with the variable values returns a tuple with one sum per force
-    (0.0 for a force without terms).
+    (0.0 for a force without terms); ``evaluate`` is the same function without the method
+    call around it, for inner loops.
     """
 
     def __init__(self, forces: str, variables: Sequence[str],
@@ -88,7 +89,7 @@ class ForcePolynomials:
         self.forces = forces
         self.variables = tuple(variables)
         self.terms = tuple(_Term(*t) for t in terms)
-        self._fn = self._compile()
+        self.evaluate = self._compile()
 
     def _compile(self) -> Callable[..., tuple[float, ...]]:
         args = [f"z{i}" for i in range(len(self.variables))]
@@ -111,7 +112,7 @@ class ForcePolynomials:
         return eval(source, {"__builtins__": {}, "c": tuple(coefficients)})  # noqa: S307
 
     def __call__(self, *values: float) -> tuple[float, ...]:
-        return self._fn(*values)
+        return self.evaluate(*values)
 
     def coefficient(self, name: str) -> float:
         """Value of a coefficient by name (0.0 when the vehicle does not list it)."""

@@ -169,6 +169,7 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
     weight = rho * grav * nabla  # W' = weight / (½ρL²U²)
     yaw_fn = xR + aH * xH
     servo_rate = servo.rate
+    xykn = hull.evaluate
     sqrt, sin, cos, atan = math.sqrt, math.sin, math.cos, math.atan
 
     def rhs(t, x, u_in):
@@ -187,7 +188,7 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
         alphaR = ds + atan(vR / uR)
         FN = -fn_gain * (uR * uR + vR * vR) * sin(alphaR)
         T = thrust_gain / (U * U) * KT * n * abs(n)
-        hX, hY, hK, hN = hull(u, v, r, p, phi)
+        hX, hY, hK, hN = xykn(u, v, r, p, phi)
         cd, sd = cos(ds), sin(ds)
         X = hX + (1.0 - t_ded) * T + cRX * FN * sd + (m + my) * v * r
         Y = hY + (1.0 + aH) * FN * cd - (m + mx) * u * r
