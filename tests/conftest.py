@@ -32,3 +32,17 @@ def cli():
         return runner.invoke(app, [str(a) for a in args], catch_exceptions=False)
 
     return _run
+
+
+@pytest.fixture
+def symmetric_mariner_file(write_vehicle):
+    """The bundled Mariner with its asymmetry terms (Y0, Y0u, Y0uu, N0, N0u, N0uu) removed,
+    written into the test's folder: a hull that must be exactly port/starboard symmetric."""
+    import re
+
+    from fossen_cli.vehicles import bundled_dir
+
+    text = (bundled_dir() / "mariner.yaml").read_text(encoding="utf-8")
+    out = re.sub(r"^\s+[YN]0u*:.*\n", "", text, flags=re.M)
+    assert out.count("\n") == text.count("\n") - 6
+    return write_vehicle(out.replace("name: mariner", "name: mariner-symmetric"), "mariner_symmetric.yaml")
