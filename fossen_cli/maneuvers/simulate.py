@@ -186,6 +186,8 @@ def simulate(
         fired = next(k for (k, _), ev in zip(sw_events, sol.t_events[len(user):])
                      if len(ev) and ev[-1] == t_end)
         t, x = t_end, sol.sol(t_end)
+        if t >= tf:
+            break  # the switch fell on the end of the span: nothing left to integrate
         if pieces > MAX_RESTARTS:
             raise NumericalError(f"{model.name}: the actuator switches chatter near t = {t:.6g} s "
                                  f"({MAX_RESTARTS} solver restarts)")

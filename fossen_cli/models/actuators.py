@@ -63,10 +63,10 @@ class Servo:
         """Whether ``cmd`` exceeds the angle limit (the output should say so)."""
         return self.max_angle is not None and abs(cmd) > self.max_angle * (1 + 1e-12)
 
-    def describe(self, angle_unit_per_rad: float = 180.0 / math.pi) -> str:
+    def describe(self, angle_unit_per_rad: float = 180.0 / math.pi, unit: str = "deg") -> str:
         parts = [f"T = {self.time_constant:g} s"]
         if self.max_angle is not None:
-            parts.append(f"|angle| ≤ {self.max_angle * angle_unit_per_rad:g}")
+            parts.append(f"|angle| ≤ {self.max_angle * angle_unit_per_rad:g} {unit}")
         if self.max_rate is not None:
-            parts.append(f"|rate| ≤ {self.max_rate * angle_unit_per_rad:g}/s")
+            parts.append(f"|rate| ≤ {self.max_rate * angle_unit_per_rad:g} {unit}/s")
         return ", ".join(parts)

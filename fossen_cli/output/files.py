@@ -29,13 +29,17 @@ def csv_bytes(header: Sequence[str], rows: Iterable[Sequence]) -> bytes:
     return buf.getvalue().encode("utf-8")
 
 
-def figure_png_bytes(fig, dpi: int = 150) -> bytes:
-    """PNG bytes of a matplotlib figure (then closes it)."""
+def figure_png_bytes(fig, dpi: int = 150, tight: bool = True) -> bytes:
+    """PNG bytes of a matplotlib figure (then closes it).
+
+    ``tight`` trims the saved area to the artists (costs one extra draw); figures that set
+    their own margins pass False.
+    """
     import matplotlib.pyplot as plt
 
     buf = io.BytesIO()
     try:
-        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight" if tight else None)
     finally:
         plt.close(fig)
     return buf.getvalue()

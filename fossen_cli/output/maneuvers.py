@@ -172,14 +172,14 @@ def zigzag_png(z: ZigzagResult) -> bytes:
                                                         f"{abs(float(deg(z.rudder_applied_rad))):g} deg)"
                                                         if z.rudder_clipped else ""))
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=4, fontsize=8, frameon=False)
     _track(axt, h)
     axt.set_title(f"{z.vehicle}: {A:g}/{B:g} zigzag track")
     axt.legend(loc="upper left", fontsize=8)
-    # fixed spacing instead of tight_layout: the saved bbox is trimmed anyway, and a layout
-    # pass costs a full extra draw (a third of the CLI's PNG time)
-    fig.subplots_adjust(wspace=0.22)
-    return figure_png_bytes(fig)
+    # fixed margins instead of tight_layout / a tight bbox: each of those costs a full extra
+    # draw, which is most of the CLI's PNG time
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.2, top=0.92, wspace=0.22)
+    return figure_png_bytes(fig, tight=False)
 
 
 # ---------------------------------------------------------------- turning circle
@@ -274,4 +274,5 @@ def turn_png(t: TurnResult) -> bytes:
     ax.set_title(f"{t.vehicle}: turning circle, rudder {rud:g} deg to {t.side}{clip}\n"
                  f"advance {t.advance_m:.0f} m, tactical diameter {t.tactical_diameter_m:.0f} m")
     ax.legend(loc="upper left", fontsize=8)
-    return figure_png_bytes(fig)
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.08, top=0.91)
+    return figure_png_bytes(fig, tight=False)
