@@ -277,3 +277,46 @@ def test_container_duplicate_monomial_is_refused(write_vehicle):
     path = write_vehicle(BAD_HULL.format(bad="Xvrv") .replace("Xuu: -0.0004226", "Xvvr: 0.001"))
     with pytest.raises(VehicleFileError, match="same monomial as 'Xvvr'"):
         load_model(str(path))
+
+
+def test_container_in_feet_gives_the_same_maneuver(write_vehicle):
+    """A container file written here with every length in ft (L, U0, displacement in ft³, GM,
+    g in ft/s², propeller diameter, rudder area in ft²) turns exactly like the metric one."""
+    import yaml
+
+    from fossen_cli.maneuvers.turning import turning_circle
+
+    ft = 0.3048
+    data = yaml.safe_load((bundled_dir() / "container.yaml").read_text())
+    data["units"]["length"] = "ft"
+    main = data["main"]
+    for key, power in (("L", 1), ("U0", 1), ("displacement", 3), ("GM", 1), ("g", 1)):
+        main[key] = main[key] / ft ** power
+    data["propeller"]["diameter"] /= ft
+    data["rudder"]["area"] /= ft ** 2
+    data["name"] = "container-ft"
+    model_ft = load_model(str(write_vehicle(yaml.safe_dump(data), "container_ft.yaml")))
+    metric = turning_circle(load_model("container"), 35 * DEG, 700.0)
+    feet = turning_circle(model_ft, 35 * DEG, 700.0)
+    for key in ("advance_m", "transfer_m", "tactical_diameter_m", "steady_turning_diameter_m",
+                "steady_speed_mps", "time_to_180_s"):
+        assert getattr(feet, key) == pytest.approx(getattr(metric, key), rel=1e-7), key
+
+
+def test_container_shaft_follows_its_time_constant_law_through_the_switch():
+    """Shaft command 10 rpm from 76.4 rpm: above 0.3 rev/s Tm = 5.65/n gives the logistic
+    n(t) = nc·n0/(n0 + (nc − n0)·exp(−nc·t/5.65)); below it Tm = 18.83 s gives an exponential.
+    The solver restarts at the switch and follows both branches (to 1e-7)."""
+    from fossen_cli.maneuvers.simulate import simulate
+
+    model = load_model("container")
+    n0 = model.x0[9] / 60
+    nc = 10 / 60
+    ts = -5.65 / nc * math.log((nc * n0 / 0.3 - n0) / (nc - n0))  # n(ts) = 0.3 rev/s
+    traj = simulate(model, lambda t, x: np.array([0.0, 10.0]), (0.0, 120.0), model.x0, rtol=1e-10,
+                    atol=1e-10)
+    assert traj.pieces >= 2
+    t = np.array([1.0, 5.0, ts - 0.1, ts, ts + 0.1, 60.0, 120.0])
+    fast = nc * n0 / (n0 + (nc - n0) * np.exp(-nc * t / 5.65))
+    slow = nc + (0.3 - nc) * np.exp(-(t - ts) / 18.83)
+    np.testing.assert_allclose(traj.at(t)[9] / 60, np.where(t <= ts, fast, slow), rtol=1e-7)
