@@ -58,16 +58,18 @@ def main() -> None:
         print(f"  {label:40s} min {1e3 * lo:6.1f} ms  median {1e3 * med:6.1f} ms  "
               f"({result.nfev} rhs calls, {result.solver_pieces} solver pieces)")
 
-    print("CLI end to end (new process each time, --out writes CSV and PNG)")
+    print("CLI end to end (new process each time; --out writes CSV and PNG)")
     with tempfile.TemporaryDirectory() as tmp:
-        for cmd in (["zigzag", "mariner"], ["turn", "mariner"], ["zigzag", "mariner", "--json"]):
-            argv = [sys.executable, "-m", "fossen_cli", *cmd, "--out", tmp]
+        for cmd in (["zigzag", "mariner", "--out", tmp], ["turn", "mariner", "--out", tmp],
+                    ["zigzag", "mariner", "--json"], ["turn", "container", "--out", tmp]):
+            argv = [sys.executable, "-m", "fossen_cli", *cmd]
 
             def once(argv=argv):
                 subprocess.run(argv, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
 
             lo, med = best_of(once, max(3, args.repeat // 2))
-            print(f"  fossen {' '.join(cmd):32s} min {lo:5.2f} s  median {med:5.2f} s")
+            shown = " ".join(c if c != tmp else "DIR" for c in cmd)
+            print(f"  fossen {shown:32s} min {lo:5.2f} s  median {med:5.2f} s")
 
 
 if __name__ == "__main__":
