@@ -296,3 +296,13 @@ def test_speed_option_sets_the_approach_speed():
 def test_bad_maneuver_arguments_are_input_errors(call, message):
     with pytest.raises(InputError, match=re.escape(message)):
         call()
+
+
+def test_heeled_container_turns_on_the_circle_of_its_rate_of_turn(container):
+    """In its steady turn the container heels (outward, about 4.6 deg) and its heading turns at
+    r·cos φ: the track's fitted circle matches 2V/|ψ̇|, which exceeds 2U/|r| by 1/cos φ."""
+    t = turning_circle(container, 35 * DEG, 700.0)
+    assert -5.0 < t.steady_roll_rad / DEG < -4.0  # starboard turn, heel to port
+    assert t.fitted_diameter_m == pytest.approx(t.steady_turning_diameter_m, rel=1e-3)
+    naive = 2 * t.steady_speed_mps / abs(t.steady_yaw_rate_rad_s)
+    assert t.steady_turning_diameter_m / naive == pytest.approx(1 / math.cos(t.steady_roll_rad), rel=2e-4)

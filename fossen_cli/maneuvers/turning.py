@@ -8,7 +8,9 @@ the approach heading; a positive rudder turns to starboard, a negative one to po
   by 90 deg; tactical diameter: across it at 180 deg. The 90 and 180 deg instants are
   solve_ivp events, the positions the event states (no sample-rate dependence);
 * steady turn, taken at the end of the run: speed U, yaw rate r, drift angle
-  β = atan2(v, u) (reported as its magnitude, sign in ``sideslip_rad``), diameter 2U/|r|;
+  β = atan2(v, u) (reported as its magnitude, sign in ``sideslip_rad``), diameter 2V/|ψ̇|
+  with V the speed over ground and ψ̇ the rate of turn, both from the model's derivatives
+  (= 2U/|r| for a 3-DOF model; a heeled ship turns at ψ̇ = r·cos φ over V = |(u, v·cos φ)|);
 * fitted diameter: least-squares circle (scipy.optimize.least_squares, geometric
   distance) through the track over the last full turn (at least from 180 deg heading
   change on), sampled from the dense solution;
@@ -33,7 +35,7 @@ from fossen_cli.units import deg
 
 __all__ = ["TurnResult", "turning_circle", "STEADY_TOLERANCE"]
 
-#: relative spread of |r| over the fit arc, and fit-vs-2U/r disagreement, called steady
+#: relative spread of |r| over the fit arc, and fit-vs-2V/ψ̇ disagreement, called steady
 STEADY_TOLERANCE = 0.005
 
 
@@ -140,7 +142,8 @@ def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
     r = float(x_end[ship.yaw_rate])
     ub, vb = ship.body_velocity(x_end)
     beta = math.atan2(vb, ub)
-    D_rate = 2.0 * U / abs(r)
+    xdot = model.f(duration_s, x_end, u_cmd)
+    D_rate = 2.0 * math.hypot(xdot[ix], xdot[iy]) / abs(xdot[ipsi])
 
     # fit arc: the last full turn, but not before the 180 deg mark
     psi_end = side * x_end[ipsi]
@@ -152,7 +155,7 @@ def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
     xf = traj.at(tf)
     R_guess = D_rate / 2
     # centre guess: to the turning side of the last point, one radius away
-    psi_e = x_end[ipsi]
+    psi_e = float(x_end[ipsi])
     guess = (x_end[ix] - side * R_guess * math.sin(psi_e), x_end[iy] + side * R_guess * math.cos(psi_e),
              R_guess)
     a, b, R = _fit_circle(xf[ix], xf[iy], guess)

@@ -187,7 +187,8 @@ def zigzag_png(z: ZigzagResult) -> bytes:
 def _lengths(t: TurnResult) -> list[tuple[str, str, float]]:
     return [("advance", "advance_m", t.advance_m), ("transfer", "transfer_m", t.transfer_m),
             ("tactical diameter", "tactical_diameter_m", t.tactical_diameter_m),
-            ("steady turning diameter (2U/r)", "steady_turning_diameter_m", t.steady_turning_diameter_m),
+            ("steady turning diameter (2V/rate of turn)", "steady_turning_diameter_m",
+             t.steady_turning_diameter_m),
             ("steady turning diameter (circle fit)", "fitted_turning_diameter_m", t.fitted_diameter_m)]
 
 
