@@ -20,6 +20,7 @@ KIND_MODULES = {
     "satellite": "fossen_cli.models.satellite",
     "nomoto": "fossen_cli.models.nomoto",
     "ship-linear": "fossen_cli.models.ship_linear",
+    "ship-son-nomoto": "fossen_cli.models.son_nomoto",
 }
 
 
