@@ -129,9 +129,14 @@ def test_roll_coupled_steady_turn_matches_the_prime_equations(write_vehicle):
     assert r.coupled_K == pytest.approx(r1 * U / L, rel=1e-6)
     assert r.pivot_x_m == pytest.approx(-(v1 * U) / (r1 * U / L), rel=1e-6)
     assert r.pivot_x_over_L != pytest.approx(0.4923, abs=1e-3)  # roll moves the pivot point
-    # the decoupled 2nd-order model ignores roll: its K is the sway–yaw one
-    assert r.constants.K != pytest.approx(r.coupled_K, rel=1e-3)
-    assert r.origin.endswith("decoupled sway–yaw block (roll neglected)")
+    # the reduced 2nd-order model keeps the coupled steady turn (K = G(0)), unlike the
+    # decoupled sway–yaw block, whose K ignores roll
+    A2 = np.asarray(model.linear.A)[:2, :2]
+    b2 = np.asarray(model.linear.B)[:2, 0]
+    decoupled_K = -np.linalg.solve(A2, b2)[1]
+    assert r.constants.K == pytest.approx(r.coupled_K, rel=1e-9)
+    assert decoupled_K != pytest.approx(r.coupled_K, rel=1e-3)
+    assert "reduced to 2nd order" in r.origin
 
 
 def test_ship_linear_rejects_bad_shapes_with_file_and_line(write_vehicle):
@@ -158,3 +163,13 @@ def test_ship_linear_without_yaw_rate_is_refused(write_vehicle):
         """)
     with pytest.raises(VehicleFileError, match="velocities: must contain 'r'"):
         load_model(path)
+
+
+def test_container_nomoto_reduction_keeps_the_coupled_steady_turn():
+    # the roll pole pair nearly cancels against a zero pair in r/δ: the reduced model's K is
+    # G(0) and its first-order T is within 1 % of the exact low-frequency T = -G'(0)/G(0)
+    r = nomoto(load_model("container"), duration_s=50.0)
+    assert r.constants.K == pytest.approx(r.coupled_K, rel=1e-9)
+    assert r.constants.K > 0 and r.course_stable
+    assert r.constants.T == pytest.approx(r.coupled_T, rel=0.01)
+    assert r.constants.T1 > r.constants.T2 > 0

@@ -6,9 +6,13 @@ From a linear steering model the yaw-rate transfer function
 
 gives K = b0/a0, T3 = b1/b0 and T1, T2 = −1/(poles), T1 the slower one; the first-order
 equivalent is r/δ = K/(1 + T s), T = T1 + T2 − T3 (the first moment of r/δ at s = 0).
-For a ship with roll the second-order model is that of the decoupled sway–yaw block (roll
-coupling neglected, as the seed does in 7.4); the exact low-frequency K and T of the
-coupled r/δ are reported beside it.
+For a ship with roll, r/δ of the coupled sway–yaw–roll model has two more poles (the roll
+oscillation) and two more zeros close to them; the second-order model keeps the two real
+poles and the real zero and drops the nearly cancelling roll pole and zero pairs, with
+K = G(0) exact (:func:`nomoto_reduced`). The exact low-frequency K and T = −G'(0)/G(0) of
+the coupled r/δ are reported beside it. (Taking the decoupled sway–yaw block instead, as
+the seed does in 7.4, can be badly wrong: for the container ship it is course unstable
+while the coupled model is stable.)
 
 Course stability: the poles of the sway–yaw(–roll) dynamics (heading excluded); the
 criterion is C = Π(−λ_i L/U), the product of the negated poles in the time unit L/U —
@@ -35,7 +39,8 @@ from fossen_cli.models.base import Model
 from fossen_cli.units import rad
 
 __all__ = ["NomotoConstants", "NomotoResult", "LinearStep", "linear_steps", "nomoto",
-           "nomoto_from_polynomials", "nomoto_from_state_space", "low_frequency_gain_and_time",
+           "nomoto_from_polynomials", "nomoto_from_state_space", "nomoto_reduced",
+           "low_frequency_gain_and_time",
            "course_stable", "nondimensional"]
 
 
@@ -162,6 +167,46 @@ def nomoto_from_state_space(A: np.ndarray, b: np.ndarray, r_index: int) -> Nomot
     return nomoto_from_polynomials(G.num[0][0], G.den[0][0])
 
 
+def nomoto_reduced(A: np.ndarray, b: np.ndarray, r_index: int) -> tuple[NomotoConstants, str]:
+    """2nd-order Nomoto model of a higher-order r/δ: real poles and zero kept, K = G(0).
+
+    The complex pole pairs must each have a complex zero pair near them (they nearly
+    cancel, as roll does in r/δ of a ship). Returns the constants and a sentence saying
+    what was dropped and how close the cancellation is.
+
+    Raises
+    ------
+    NumericalError
+        When r/δ does not have exactly two real poles, at most one real zero, and as many
+        complex zero pairs as complex pole pairs.
+    """
+    n = A.shape[0]
+    C = np.zeros((1, n))
+    C[0, r_index] = 1.0
+    G = control.ss2tf(control.ss(A, np.reshape(b, (n, 1)), C, np.zeros((1, 1))))
+    num, den = G.num[0][0], G.den[0][0]
+    num = np.trim_zeros(np.where(np.abs(num) < 1e-13 * np.max(np.abs(num)), 0.0, num), "f")
+    poles, zeros = np.roots(den), np.roots(num)
+    tol = 1e-9 * float(np.max(np.abs(poles)))
+    real_p = sorted((p.real for p in poles if abs(p.imag) <= tol), key=abs)
+    real_z = [z.real for z in zeros if abs(z.imag) <= tol]
+    cpx_p = [p for p in poles if p.imag > tol]
+    cpx_z = [z for z in zeros if z.imag > tol]
+    if len(real_p) != 2 or len(real_z) > 1 or len(cpx_p) != len(cpx_z):
+        raise NumericalError(f"r/δ with poles {np.round(poles, 5).tolist()} and zeros "
+                             f"{np.round(zeros, 5).tolist()} does not reduce to Nomoto's 2nd-order form")
+    K, _ = low_frequency_gain_and_time(A, b, r_index)
+    T1, T2 = (-1.0 / p for p in real_p)
+    T3 = -1.0 / real_z[0] if real_z else 0.0
+    pairs = []
+    for p in cpx_p:
+        z = min(cpx_z, key=lambda z: abs(z - p))
+        pairs.append(f"pole pair {p.real:.4g} ± {p.imag:.4g}j against zero pair "
+                     f"{z.real:.4g} ± {z.imag:.4g}j ({abs(z - p) / abs(p):.1%} apart)")
+    note = "dropped the nearly cancelling " + "; ".join(pairs) + ", K = G(0)" if pairs else ""
+    return NomotoConstants(float(K), float(T1), float(T2), float(T3)), note
+
+
 def low_frequency_gain_and_time(A: np.ndarray, b: np.ndarray, r_index: int) -> tuple[float, float]:
     """Exact K = G(0) and T = −G'(0)/G(0) of r/δ for x' = A x + b δ (any order).
 
@@ -274,16 +319,19 @@ def _nomoto(model: Model, step_deg: float, duration_s: float) -> NomotoResult:
                   + (", linearized at r = 0 (Norrbin/Bech term)" if params.get("nonlinear") else ""))
     elif is_ship(model):
         sm = steering_model(model)
-        A2, b2 = sm.sway_yaw()
-        constants = nomoto_from_state_space(A2, b2, 1)
         lat = sm.lateral
         A = sm.A[np.ix_(lat, lat)]
         poles = tuple(complex(p) for p in np.linalg.eigvals(A))
         pivot = _pivot(sm)
+        origin = sm.origin
         if sm.has_roll:
             r_index = [sm.states[i].meaning for i in lat].index("r")
+            constants, note = nomoto_reduced(A, sm.B[lat, 0], r_index)
             coupled_K, coupled_T = low_frequency_gain_and_time(A, sm.B[lat, 0], r_index)
-        origin = sm.origin + (": decoupled sway–yaw block (roll neglected)" if sm.has_roll else "")
+            origin += f"; coupled sway–yaw–roll r/δ reduced to 2nd order: {note}"
+        else:
+            A2, b2 = sm.sway_yaw()
+            constants = nomoto_from_state_space(A2, b2, 1)
     else:
         raise InputError(f"{model.name}: kind '{model.kind}' is not a ship or Nomoto model "
                          "(needs sway v, yaw rate r and a rudder)")

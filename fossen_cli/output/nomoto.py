@@ -59,7 +59,8 @@ def nomoto_text(result: NomotoResult) -> str:
             f" (C = {result.stability_criterion:.4g} {'>' if result.stability_criterion > 0 else '≤'} 0)")
     out.append("")
     out.append(f"course stability: {words}{crit}")
-    out.append("  poles (1/s): " + ", ".join(_pole_text(z) for z in result.poles))
+    # a complex pair is printed once, as re ± im j
+    out.append("  poles (1/s): " + ", ".join(_pole_text(z) for z in result.poles if z.imag >= 0))
     if result.pivot_x_m is not None:
         frac = "" if result.pivot_x_over_L is None else f" = {result.pivot_x_over_L:.4f} L"
         side = "forward of" if result.pivot_x_m >= 0 else "aft of"
