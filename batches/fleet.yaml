@@ -1,12 +1,15 @@
 # The bundled fleet: every bundled vehicle with every analysis that applies to it, judged by
 # the matching standard. `fossen report batches/fleet.yaml --out report` (see README, CI use).
 name: fleet
-description: Bundled vehicles, modal analysis judged by MIL-F-8785C (ships join with their maneuvers)
+description: Every bundled vehicle with every analysis that applies to it; aircraft judged by
+  MIL-F-8785C, ships by IMO MSC.137(76)
 runs:
   # Boeing 767 at 35 000 ft cruise: class III (large, heavy, low-manoeuvrability airplane),
   # category B (cruise is the non-terminal flight phase of gradual manoeuvres).
   - vehicle: b767.yaml
-    analyses: {modes: {}}
+    analyses:
+      - modes
+      - bode
     criteria:
       mil-f-8785c: {mil_class: III, flight_phase: B}
   # F-16 lateral model at 502 ft/s, Mach 0.45 (low altitude): class IV (high-manoeuvrability
@@ -14,6 +17,42 @@ runs:
   # and precision tracking (air combat, ground attack), the phase its yaw damper is designed
   # for. The model has the servos and washout but no closed loop: bare-airframe modes.
   - vehicle: f16_lateral.yaml
-    analyses: {modes: {}}
+    analyses:
+      - modes
+      - bode
     criteria:
       mil-f-8785c: {mil_class: IV, flight_phase: A}
+  # Aerosonde UAV: class I (small, light airplane), category B (cruise). Trimmed straight and
+  # level at its operating point (25 m/s) and in the coordinated turn of seed 2.9 (R = 150 m).
+  - vehicle: aerosonde.yaml
+    analyses:
+      - trim: {speed: 25.0}
+      - trim: {speed: 25.0, turn_radius: 150.0}
+      - linearize: {speed: 25.0}
+      - modes: {speed: 25.0}
+    criteria:
+      mil-f-8785c: {mil_class: I, flight_phase: B}
+  # NTNU cube satellite: closed-loop attitude modes and a 90 deg regulation run.
+  - vehicle: ntnu_cubesat.yaml
+    analyses:
+      - modes
+      - simulate
+  # Ships (L > 100 m, so IMO MSC.137(76) applies): 10/10 and 20/20 zigzags, 35 deg turning
+  # circle (the container's rudder is limited to 10 deg: its turn is at maximum rudder and its
+  # "20/20" zigzag is a 10/20 one, which the standard does not judge), 10 deg turn for the
+  # initial-turning criterion; Nomoto constants and the steering modes.
+  - vehicles: [mariner.yaml, container.yaml]
+    analyses:
+      - zigzag: {rudder: 10, heading: 10}
+      - zigzag: {rudder: 20, heading: 20}
+      - turn: {rudder: 35}
+      - turn: {rudder: 10}
+      - nomoto
+      - modes
+    criteria: [imo-msc137]
+  # Nomoto models of the seed table: the cargo ship and the course-unstable oil tanker.
+  - vehicles: [cargo_ship_nomoto.yaml, oil_tanker_nomoto.yaml]
+    analyses:
+      - nomoto
+      - bode
+      - modes

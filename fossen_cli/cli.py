@@ -13,6 +13,7 @@ from typing import Annotated
 import typer
 
 from fossen_cli import __version__
+from fossen_cli import maneuvers as M  # the maneuvers' defaults (a light import)
 from fossen_cli.errors import FossenError, VehicleFileError
 
 app = typer.Typer(
@@ -265,43 +266,37 @@ SpeedOpt = Annotated[float | None, typer.Option(
 @_reports_errors
 def zigzag(
     vehicle: VehicleArg,
-    rudder: Annotated[float, typer.Option(help=RudderOpt + "; first rudder side")] = 20.0,
-    heading: Annotated[float, typer.Option(help="check heading B (deg), 0 < B <= 90")] = 20.0,
-    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")] = 600.0,
+    rudder: Annotated[float, typer.Option(help=RudderOpt + "; first rudder side")] = M.ZIGZAG_RUDDER_DEG,
+    heading: Annotated[float, typer.Option(help="check heading B (deg), 0 < B <= 90")] = M.ZIGZAG_HEADING_DEG,
+    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")]
+    = M.ZIGZAG_DURATION_S,
     speed: SpeedOpt = None,
     as_json: JsonOpt = False,
     out: OutOpt = None,
 ) -> None:
     """A/B zigzag test: reversals, overshoots, initial turning time, period, speed loss."""
-    from fossen_cli.maneuvers import run_zigzag
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.maneuvers import zigzag_csv, zigzag_json, zigzag_png, zigzag_text
+    from fossen_cli.jobs import run_job
 
-    result = run_zigzag(vehicle, rudder, heading, duration, speed)
-    if out is not None:
-        write_outputs(out, {"zigzag.csv": zigzag_csv(result), "zigzag.png": zigzag_png(result)})
-    _emit(as_json, zigzag_json(result), zigzag_text(result) if not as_json else "")
+    _finish(run_job("zigzag", vehicle, files=out is not None, rudder=rudder, heading=heading,
+                    duration=duration, speed=speed), as_json, out)
 
 
 @app.command()
 @_reports_errors
 def turn(
     vehicle: VehicleArg,
-    rudder: Annotated[float, typer.Option(help=RudderOpt)] = 35.0,
-    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")] = 700.0,
+    rudder: Annotated[float, typer.Option(help=RudderOpt)] = M.TURN_RUDDER_DEG,
+    duration: Annotated[float, typer.Option(help="simulated time after rudder execute (s)")]
+    = M.TURN_DURATION_S,
     speed: SpeedOpt = None,
     as_json: JsonOpt = False,
     out: OutOpt = None,
 ) -> None:
     """Turning circle: advance, transfer, tactical and steady diameters, speed loss, drift angle."""
-    from fossen_cli.maneuvers import run_turn
-    from fossen_cli.output.files import write_outputs
-    from fossen_cli.output.maneuvers import turn_csv, turn_json, turn_png, turn_text
+    from fossen_cli.jobs import run_job
 
-    result = run_turn(vehicle, rudder, duration, speed)
-    if out is not None:
-        write_outputs(out, {"turn.csv": turn_csv(result), "turn.png": turn_png(result)})
-    _emit(as_json, turn_json(result), turn_text(result) if not as_json else "")
+    _finish(run_job("turn", vehicle, files=out is not None, rudder=rudder, duration=duration,
+                    speed=speed), as_json, out)
 
 
 def main() -> None:

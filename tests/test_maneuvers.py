@@ -306,3 +306,18 @@ def test_heeled_container_turns_on_the_circle_of_its_rate_of_turn(container):
     assert t.fitted_diameter_m == pytest.approx(t.steady_turning_diameter_m, rel=1e-3)
     naive = 2 * t.steady_speed_mps / abs(t.steady_yaw_rate_rad_s)
     assert t.steady_turning_diameter_m / naive == pytest.approx(1 / math.cos(t.steady_roll_rad), rel=2e-4)
+
+
+def test_initial_turning_distance_is_the_track_run_until_10_deg_heading_change():
+    # IMO MSC.137(76) initial turning: the 10 deg turn and the 10/10 zigzag reach 10 deg of
+    # heading change at the same instant on the same track (rudder identical until then)
+    z = run_zigzag("mariner", 10.0, 10.0, 100.0)
+    t = run_turn("mariner", 10.0, 700.0)
+    assert t.time_to_10_s == pytest.approx(z.initial_turning_time_s, abs=1e-6)
+    assert t.initial_turning_distance_m == pytest.approx(z.initial_turning_distance_m, rel=1e-6)
+    # independent check: the integral of the speed through the water (no current) over time
+    h = z.history
+    keep = h.t <= z.initial_turning_time_s + 1e-12
+    run = np.trapezoid(h.speed[keep], h.t[keep])
+    assert z.initial_turning_distance_m == pytest.approx(run, rel=1e-4)
+    assert 0.5 * t.L_m < t.initial_turning_distance_m < 2.5 * t.L_m

@@ -125,7 +125,9 @@ def judge_zigzag(doc: dict, L_m: float | None = None, speed_mps: float | None = 
 
     Other zigzags get no rows.
     """
-    rudder = abs(_number(doc, "rudder_deg", "zigzag"))
+    # the angle the rudder actually went to: a 20/20 asked of a ship limited to 10 deg is no 20/20
+    rudder = abs(float(doc["rudder_applied_deg"])) if doc.get("rudder_applied_deg") is not None else \
+        abs(_number(doc, "rudder_deg", "zigzag"))
     check = abs(_number(doc, "check_heading_deg", "zigzag"))
     overshoots = doc.get("overshoots_deg")
     if overshoots is None:

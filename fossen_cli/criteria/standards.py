@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from fossen_cli.criteria import Criterion, imo, mil
+from fossen_cli.jobs import MANEUVERING_KINDS
 from fossen_cli.units import to_si
 from fossen_cli.vehicles import VEHICLE_DEFAULTS, Vehicle
 from fossen_cli.vehicles.schema import Field
@@ -96,7 +97,7 @@ STANDARDS: dict[str, Standard] = {
     ),
     "imo-msc137": Standard(
         key="imo-msc137", title=imo.STANDARD, analyses=("turn", "zigzag"),
-        kinds=("ship-abkowitz",),
+        kinds=MANEUVERING_KINDS,
         resolve=_imo_resolve, judge=_imo_judge,
     ),
 }

@@ -34,8 +34,8 @@ if TYPE_CHECKING:
     from fossen_cli.models.base import Model
     from fossen_cli.vehicles import Vehicle
 
-__all__ = ["JobResult", "Analysis", "JOB_MODULES", "ALL_KINDS", "SHIP_KINDS", "TRIM_OPTIONS", "analyses",
-           "get_analysis", "run_job", "model_of"]
+__all__ = ["JobResult", "Analysis", "JOB_MODULES", "ALL_KINDS", "SHIP_KINDS", "MANEUVERING_KINDS",
+           "TRIM_OPTIONS", "analyses", "get_analysis", "run_job", "model_of"]
 
 #: analysis name -> module defining ``ANALYSIS`` (imported on first use: start-up stays fast)
 JOB_MODULES = {
@@ -45,13 +45,17 @@ JOB_MODULES = {
     "simulate": "fossen_cli.jobs.simulate",
     "nomoto": "fossen_cli.jobs.nomoto",
     "bode": "fossen_cli.jobs.bode",
+    "zigzag": "fossen_cli.jobs.zigzag",
+    "turn": "fossen_cli.jobs.turn",
 }
 
 #: every vehicle kind (analyses that work on any model refuse the rest with a clear line)
 ALL_KINDS = ("aircraft-linear", "state-space", "aircraft-6dof", "satellite", "ship-abkowitz",
-             "ship-linear", "nomoto")
+             "ship-son-nomoto", "ship-linear", "nomoto")
 #: kinds that have a rudder and a steering model
-SHIP_KINDS = ("ship-abkowitz", "ship-linear", "nomoto")
+SHIP_KINDS = ("ship-abkowitz", "ship-son-nomoto", "ship-linear", "nomoto")
+#: ship kinds with a nonlinear maneuvering model (zigzag, turning circle)
+MANEUVERING_KINDS = ("ship-abkowitz", "ship-son-nomoto")
 #: the trim options of aircraft-6dof analyses (also the approach speed of ships)
 TRIM_OPTIONS = {
     "speed": Number(required=False, positive=True),

@@ -59,6 +59,17 @@ def sample(ship: Ship, traj: Trajectory, rudder_command: Callable[[np.ndarray], 
                        rudder_command(t), surge, np.hypot(surge, sway))
 
 
+def track_length(traj, i_north: int, i_east: int, t0: float, t1: float, points: int = 401) -> float:
+    """Distance travelled along the track between t0 and t1 (m), from the dense solution.
+
+    A polyline through ``points`` positions: with chords of a few metres on turning radii of
+    hundreds of metres the relative error is below 1e-6.
+    """
+    t = np.linspace(t0, t1, points)
+    x = traj.at(t)
+    return float(np.sum(np.hypot(np.diff(x[i_north]), np.diff(x[i_east]))))
+
+
 def check_positive(value: float, option: str, unit: str) -> float:
     """A finite positive option value, else InputError naming the option."""
     if not math.isfinite(value) or value <= 0:

@@ -27,7 +27,14 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from fossen_cli.errors import InputError, NumericalError
-from fossen_cli.maneuvers.history import TimeHistory, check_angle, check_positive, check_tolerances, sample
+from fossen_cli.maneuvers.history import (
+    TimeHistory,
+    check_angle,
+    check_positive,
+    check_tolerances,
+    sample,
+    track_length,
+)
 from fossen_cli.maneuvers.ship import Approach, approach, ship_interface
 from fossen_cli.maneuvers.simulate import DEFAULT_ATOL, DEFAULT_RTOL, simulate
 from fossen_cli.models.base import Model
@@ -37,6 +44,8 @@ __all__ = ["TurnResult", "turning_circle", "STEADY_TOLERANCE"]
 
 #: relative spread of |r| over the fit arc, and fit-vs-2V/ψ̇ disagreement, called steady
 STEADY_TOLERANCE = 0.005
+#: heading change that ends IMO's initial-turning distance (MSC.137(76): 10 deg)
+INITIAL_TURNING_HEADING_RAD = math.radians(10.0)
 
 
 @dataclass(frozen=True)
@@ -77,6 +86,8 @@ class TurnResult:
     atol: float
     solver_pieces: int
     nfev: int
+    initial_turning_distance_m: float = float("nan")
+    time_to_10_s: float = float("nan")
 
 
 def _fit_circle(xs: np.ndarray, ys: np.ndarray, guess: tuple[float, float, float]):
@@ -120,13 +131,15 @@ def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
         return mark
 
     traj = simulate(model, lambda t, x: u_cmd, (0.0, duration_s), app.x0,
-                    events=[heading_mark(math.pi / 2), heading_mark(math.pi)], rtol=rtol, atol=atol)
+                    events=[heading_mark(math.pi / 2), heading_mark(math.pi),
+                            heading_mark(INITIAL_TURNING_HEADING_RAD)], rtol=rtol, atol=atol)
     if traj.t_events[1].size == 0:
         reached = float(deg(side * traj.x[ipsi, -1]))
         raise InputError(f"{model.name}: heading changed only {reached:.1f} deg in --duration "
                          f"{duration_s:g} s; a turning circle needs 180 deg (use a longer --duration)")
     t90, x90 = float(traj.t_events[0][0]), traj.y_events[0][0]
     t180, x180 = float(traj.t_events[1][0]), traj.y_events[1][0]
+    t10 = float(traj.t_events[2][0])
     ix, iy = ship.north, ship.east
     c0, s0 = math.cos(app.x0[ipsi]), math.sin(app.x0[ipsi])
 
@@ -178,4 +191,5 @@ def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
         drift_angle_rad=abs(beta), sideslip_rad=beta, steady_roll_rad=roll, steady=steady,
         yaw_rate_spread=spread, history=history, rtol=rtol, atol=atol, solver_pieces=traj.pieces,
         nfev=traj.nfev,
+        initial_turning_distance_m=track_length(traj, ix, iy, 0.0, t10), time_to_10_s=t10,
     )

@@ -21,7 +21,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from fossen_cli.errors import InputError
-from fossen_cli.maneuvers.history import TimeHistory, check_angle, check_positive, check_tolerances, sample
+from fossen_cli.maneuvers.history import (
+    TimeHistory,
+    check_angle,
+    check_positive,
+    check_tolerances,
+    sample,
+    track_length,
+)
 from fossen_cli.maneuvers.ship import Approach, approach, ship_interface
 from fossen_cli.maneuvers.simulate import DEFAULT_ATOL, DEFAULT_RTOL, join, simulate
 from fossen_cli.models.base import Model
@@ -57,6 +64,7 @@ class ZigzagResult:
     atol: float
     solver_pieces: int
     nfev: int
+    initial_turning_distance_m: float = float("nan")
 
 
 def zigzag(model: Model, rudder_rad: float, check_heading_rad: float, duration_s: float = 600.0,
@@ -155,4 +163,5 @@ def zigzag(model: Model, rudder_rad: float, check_heading_rad: float, duration_s
         time_to_check_yaw_s=times[0] - reversals[0] if times else None,
         period_s=period, speed_loss_pct=100.0 * (1.0 - speed_min / app.speed_mps), min_speed_mps=speed_min,
         history=history, rtol=rtol, atol=atol, solver_pieces=run.pieces, nfev=run.nfev,
+        initial_turning_distance_m=track_length(run, ship.north, ship.east, 0.0, reversals[0]),
     )
