@@ -84,7 +84,8 @@ def test_fleet_report_writes_every_file(fleet):
         assert {f"{case}/{n}" for n in ("modes.json", "modes.txt", "modes.csv", "poles.png")} <= names
     assert {"index.html", "index.md", "summary.json", "sweeps/modes.csv"} <= names
     html = (out / "index.html").read_text()
-    assert html.count("data:image/png;base64,") == 2          # figures embedded: self-contained
+    # every figure of a case or a sweep is embedded: the page is self-contained
+    assert html.count("data:image/png;base64,") == sum(1 for _ in out.rglob("*.png"))
     assert "<link" not in html and "<script" not in html
     assert "mil-f-8785c: {mil_class: III, flight_phase: B}" in html  # the batch file
     assert "fossen 0.1.0" in html and 'class="fail"' in html and 'class="pass"' in html
@@ -99,9 +100,14 @@ def test_fleet_summary_follows_the_contract_and_exits_1_on_failed_criteria(fleet
     summary = json.loads(result.stdout)
     assert summary == json.loads((out / "summary.json").read_text())
     assert TOP_KEYS <= set(summary) and summary["verdict"] == "fail" and summary["tool_version"] == "0.1.0"
+    # the aircraft lack a yaw damper (Dutch roll Level 2); the ships' 35 deg turns exceed the
+    # IMO tactical diameter (and the container's advance); every other case passes
+    failed = {"b767_modes", "f16_lateral_modes", "mariner_turn_rudder=35", "container_turn_rudder=35",
+              "container_turn_rudder=10"}
+    assert {c["id"] for c in summary["cases"] if c["status"] == "failed"} == failed
     for case in summary["cases"]:
         assert CASE_KEYS <= set(case)
-        assert case["status"] == "failed" and case["error"] is None
+        assert case["status"] in ("ok", "failed") and case["error"] is None
         for row in case["criteria"]:
             assert ROW_KEYS <= set(row) and row["verdict"] in ("pass", "fail")
     assert "b767_modes" in result.stderr and "verdict: fail" in result.stderr  # table on stderr with --json
