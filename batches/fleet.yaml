@@ -10,6 +10,7 @@ runs:
     analyses:
       - modes
       - bode
+      - linearize
     criteria:
       mil-f-8785c: {mil_class: III, flight_phase: B}
   # F-16 lateral model at 502 ft/s, Mach 0.45 (low altitude): class IV (high-manoeuvrability
@@ -20,6 +21,7 @@ runs:
     analyses:
       - modes
       - bode
+      - linearize
     criteria:
       mil-f-8785c: {mil_class: IV, flight_phase: A}
   # Aerosonde UAV: class I (small, light airplane), category B (cruise). Trimmed straight and
@@ -32,10 +34,11 @@ runs:
       - modes: {speed: 25.0}
     criteria:
       mil-f-8785c: {mil_class: I, flight_phase: B}
-  # NTNU cube satellite: closed-loop attitude modes and a 90 deg regulation run.
+  # NTNU cube satellite: closed-loop attitude modes and linearization, a 90 deg regulation run.
   - vehicle: ntnu_cubesat.yaml
     analyses:
       - modes
+      - linearize
       - simulate
   # Ships (L > 100 m, so IMO MSC.137(76) applies): 10/10 and 20/20 zigzags, 35 deg turning
   # circle (the container's rudder is limited to 10 deg: its turn is at maximum rudder and its
@@ -48,6 +51,7 @@ runs:
       - turn: {rudder: 35}
       - turn: {rudder: 10}
       - nomoto
+      - bode
       - modes
     criteria: [imo-msc137]
   # Nomoto models of the seed table: the cargo ship and the course-unstable oil tanker.

@@ -1,4 +1,4 @@
-"""Shared test helpers: write vehicle files inside a test, run the CLI in-process."""
+"""Shared test helpers: write vehicle and batch files inside a test, run the CLI in-process."""
 
 from __future__ import annotations
 
@@ -11,16 +11,33 @@ from typer.testing import CliRunner
 from fossen_cli.cli import app
 
 
-@pytest.fixture
-def write_vehicle(tmp_path):
-    """Write a YAML vehicle file into the test's folder and return its path."""
-
-    def _write(text: str, name: str = "vehicle.yaml") -> Path:
-        path = tmp_path / name
+def _writer(folder: Path, default_name: str):
+    def _write(text: str, name: str = default_name) -> Path:
+        path = folder / name
         path.write_text(textwrap.dedent(text).lstrip("\n"), encoding="utf-8")
         return path
 
     return _write
+
+
+@pytest.fixture
+def write_vehicle(tmp_path):
+    """Write a YAML vehicle file into the test's folder and return its path."""
+    return _writer(tmp_path, "vehicle.yaml")
+
+
+@pytest.fixture
+def write_batch(tmp_path):
+    """Write a YAML batch file into the test's folder and return its path."""
+    return _writer(tmp_path, "batch.yaml")
+
+
+@pytest.fixture
+def fake_turn(monkeypatch):
+    """Register the stand-in turning circle of tests/fake_jobs.py as the ``turn`` analysis."""
+    from fossen_cli.jobs import JOB_MODULES
+
+    monkeypatch.setitem(JOB_MODULES, "turn", "fake_jobs")
 
 
 @pytest.fixture

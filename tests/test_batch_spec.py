@@ -4,30 +4,13 @@ expansion of sweeps, ranges, coefficient scaling and Monte Carlo samples into st
 
 from __future__ import annotations
 
-import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from fossen_cli.batch.spec import load_plan
 from fossen_cli.errors import VehicleFileError
-from fossen_cli.jobs import JOB_MODULES
-
-
-@pytest.fixture
-def write_batch(tmp_path):
-    def _write(text: str, name: str = "batch.yaml"):
-        path = tmp_path / name
-        path.write_text(textwrap.dedent(text).lstrip("\n"), encoding="utf-8")
-        return path
-
-    return _write
-
-
-@pytest.fixture
-def fake_turn(monkeypatch):
-    monkeypatch.setitem(JOB_MODULES, "turn", "fake_jobs")
-
 
 # ----------------------------------------------------------------- bad input
 
@@ -274,5 +257,14 @@ def test_vehicle_paths_resolve_next_to_the_batch_then_as_bundled_names(write_bat
 
 def test_bundled_fleet_batch_resolves_by_name():
     plan = load_plan("fleet")
-    assert [c.spec.id for c in plan.cases] == ["b767_modes", "f16_lateral_modes"]
-    assert {dict(c.criteria)["mil-f-8785c"]["mil_class"] for c in plan.cases} == {"III", "IV"}
+    # every bundled vehicle with every registered analysis that applies to its kind
+    from fossen_cli.jobs import analyses, get_analysis
+    from fossen_cli.vehicles import bundled_vehicles, load_vehicle
+
+    for path in bundled_vehicles():
+        kind = load_vehicle(path).kind
+        expected = {a for a in analyses() if kind in get_analysis(a).kinds}
+        found = {c.spec.analysis for c in plan.cases if Path(c.spec.vehicle_path).name == path.name}
+        assert found == expected, path.name
+    aircraft = [c for c in plan.cases if "mil-f-8785c" in dict(c.criteria)]
+    assert {dict(c.criteria)["mil-f-8785c"]["mil_class"] for c in aircraft} == {"I", "III", "IV"}

@@ -11,28 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from fossen_cli.jobs import JOB_MODULES
 from fossen_cli.vehicles import bundled_dir
 
 CASE_KEYS = {"id", "vehicle", "analysis", "parameters", "status", "error", "result", "criteria"}
 ROW_KEYS = {"standard", "name", "value", "limit", "margin", "verdict", "level"}
 TOP_KEYS = {"batch", "tool_version", "started", "wall_s", "cases", "verdict"}
-
-
-@pytest.fixture
-def write_batch(tmp_path):
-    def _write(text: str, name: str = "batch.yaml") -> Path:
-        path = tmp_path / name
-        path.write_text(textwrap.dedent(text).lstrip("\n"), encoding="utf-8")
-        return path
-
-    return _write
-
-
-@pytest.fixture
-def fake_turn(monkeypatch):
-    """Register the stand-in turning circle of tests/fake_jobs.py as the ``turn`` analysis."""
-    monkeypatch.setitem(JOB_MODULES, "turn", "fake_jobs")
 
 
 def _rows(summary, case_id):

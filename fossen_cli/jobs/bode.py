@@ -5,6 +5,10 @@ from __future__ import annotations
 from fossen_cli.jobs import ALL_KINDS, Analysis, JobResult, model_of
 from fossen_cli.vehicles.schema import Number, String
 
+# kinds with a linear model of their own or a ship's steering model (a 6-DOF aircraft or a
+# satellite is linearized by `linearize`, whose matrices a user can take to a state-space file)
+_KINDS = tuple(k for k in ALL_KINDS if k not in ("aircraft-6dof", "satellite"))
+
 __all__ = ["run_bode", "ANALYSIS"]
 
 
@@ -27,7 +31,7 @@ def run_bode(vehicle, *, files: bool = True, input: str | None = None, output: s
 ANALYSIS = Analysis(
     name="bode",
     run=run_bode,
-    kinds=ALL_KINDS,
+    kinds=_KINDS,
     options={"input": String(required=False), "output": String(required=False),
              "wmin": Number(required=False, positive=True), "wmax": Number(required=False, positive=True),
              "speed": Number(required=False, positive=True)},

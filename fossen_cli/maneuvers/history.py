@@ -89,3 +89,19 @@ def check_angle(value_deg: float, option: str, low_deg: float, high_deg: float, 
 def check_tolerances(rtol: float, atol: float) -> None:
     if not (0 < rtol < 1e-2 and 0 < atol < 1e-2):
         raise InputError(f"tolerances must be in (0, 0.01), got rtol = {rtol:g}, atol = {atol:g}")
+
+
+def start(model, maneuver: str, rudder_rad: float, duration_s: float, rtol: float, atol: float):
+    """Check a maneuver's common arguments and put the ship on its approach course.
+
+    Returns ``(ship, approach, applied)``: the ship interface, the steady straight course it
+    starts from, and the rudder angle the servo gives for ``rudder_rad`` (clipped).
+    """
+    from fossen_cli.maneuvers.ship import approach, ship_interface
+    from fossen_cli.units import deg
+
+    ship = ship_interface(model, maneuver)
+    check_angle(float(deg(rudder_rad)), "--rudder", 0.0, 90.0, signed=True)
+    check_positive(duration_s, "--duration", "s")
+    check_tolerances(rtol, atol)
+    return ship, approach(ship), ship.servo.command(rudder_rad)

@@ -29,13 +29,11 @@ from scipy.optimize import least_squares
 from fossen_cli.errors import InputError, NumericalError
 from fossen_cli.maneuvers.history import (
     TimeHistory,
-    check_angle,
-    check_positive,
-    check_tolerances,
     sample,
+    start,
     track_length,
 )
-from fossen_cli.maneuvers.ship import Approach, approach, ship_interface
+from fossen_cli.maneuvers.ship import Approach
 from fossen_cli.maneuvers.simulate import DEFAULT_ATOL, DEFAULT_RTOL, simulate
 from fossen_cli.models.base import Model
 from fossen_cli.units import deg
@@ -112,13 +110,8 @@ def turning_circle(model: Model, rudder_rad: float, duration_s: float = 700.0,
     NumericalError
         No straight approach course, the simulation or the circle fit failed.
     """
-    ship = ship_interface(model, "turning circle")
-    check_angle(float(deg(rudder_rad)), "--rudder", 0.0, 90.0, signed=True)
-    check_positive(duration_s, "--duration", "s")
-    check_tolerances(rtol, atol)
-    app = approach(ship)
+    ship, app, applied = start(model, "turning circle", rudder_rad, duration_s, rtol, atol)
     servo = ship.servo
-    applied = servo.command(rudder_rad)
     side = 1.0 if rudder_rad > 0 else -1.0
     ipsi = ship.heading
     u_cmd = app.u0.copy()

@@ -24,12 +24,11 @@ from fossen_cli.errors import InputError
 from fossen_cli.maneuvers.history import (
     TimeHistory,
     check_angle,
-    check_positive,
-    check_tolerances,
     sample,
+    start,
     track_length,
 )
-from fossen_cli.maneuvers.ship import Approach, approach, ship_interface
+from fossen_cli.maneuvers.ship import Approach
 from fossen_cli.maneuvers.simulate import DEFAULT_ATOL, DEFAULT_RTOL, join, simulate
 from fossen_cli.models.base import Model
 from fossen_cli.units import deg
@@ -88,14 +87,9 @@ def zigzag(model: Model, rudder_rad: float, check_heading_rad: float, duration_s
     NumericalError
         No straight approach course, or the simulation failed.
     """
-    ship = ship_interface(model, "zigzag")
-    check_angle(float(deg(rudder_rad)), "--rudder", 0.0, 90.0, signed=True)
     check_angle(float(deg(check_heading_rad)), "--heading", 0.0, 90.0, signed=False)
-    check_positive(duration_s, "--duration", "s")
-    check_tolerances(rtol, atol)
-    app = approach(ship)
+    ship, app, applied = start(model, "zigzag", rudder_rad, duration_s, rtol, atol)
     servo = ship.servo
-    applied = servo.command(rudder_rad)
     first = 1.0 if rudder_rad > 0 else -1.0
     B = check_heading_rad
     ipsi, ir = ship.heading, ship.yaw_rate
