@@ -53,6 +53,7 @@ runs:
       - nomoto
       - bode
       - modes
+      - linearize
     criteria: [imo-msc137]
   # Nomoto models of the seed table: the cargo ship and the course-unstable oil tanker.
   - vehicles: [cargo_ship_nomoto.yaml, oil_tanker_nomoto.yaml]

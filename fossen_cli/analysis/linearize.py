@@ -145,6 +145,32 @@ def _satellite(model: Model) -> Linearization:
                    set_point={"roll": float(sp[0]), "pitch": float(sp[1]), "yaw": float(sp[2])})
 
 
+def _ship(model: Model) -> Linearization:
+    """A nonlinear ship about its approach course: the steady straight run at the approach
+    speed with the neutral helm that holds it (the asymmetry terms of a hull like the Mariner's
+    make the rudder-zero point no equilibrium)."""
+    from fossen_cli.maneuvers.ship import approach, ship_interface
+    from fossen_cli.units import deg
+
+    app = approach(ship_interface(model, "linearization"))
+    A, B = jacobians(model.f, app.x0, app.u0, method=JACOBIAN_METHOD)
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        raise NumericalError(f"{model.name}: Jacobian at the approach course is not finite")
+    params = model.parameters
+    # the servo and shaft states go with the motion they drive, as an aircraft's servos do
+    groups = {"surge": ("u", params.get("propulsion_state")),
+              "steering": ("v", "r", "p", "phi", params.get("rudder_state"))}
+    inputs = tuple(model.input_names)
+    subsystems = tuple(Subsystem(name, tuple(s.name for s in model.states if s.meaning in meanings
+                                             or s.name in meanings), inputs)
+                       for name, meanings in groups.items())
+    helm = float(deg(app.neutral_helm_rad))
+    helm = 0.0 if abs(helm) < 1e-9 else helm  # a symmetric hull: amidships
+    where = f"approach course U = {app.speed_mps:.5g} m/s, neutral helm {helm:.4g} deg"
+    lin = _wrap(model, A, B, model.states, model.inputs, subsystems, {"linearized at": where})
+    return _result(model, lin, f"{JACOBIAN_METHOD} at the {where}")
+
+
 def _operating_point(model: Model) -> Linearization:
     x0, u0 = np.asarray(model.x0, float), np.asarray(model.u0, float)
     xdot = model.f(0.0, x0, u0)
@@ -192,6 +218,8 @@ def linearize(model: Model, condition: TrimCondition | None = None) -> Lineariza
         return _satellite(model)
     if model.linear is not None:
         return _result(model, model, "exact (linear kind)")
+    if is_ship(model):
+        return _ship(model)
     return _operating_point(model)
 
 

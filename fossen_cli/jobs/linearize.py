@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-from fossen_cli.jobs import TRIM_OPTIONS, Analysis, JobResult, model_of
+from fossen_cli.jobs import MANEUVERING_KINDS, TRIM_OPTIONS, Analysis, JobResult, model_of
 
 __all__ = ["run_linearize", "ANALYSIS"]
 
 
 def run_linearize(vehicle, *, files: bool = True, speed: float | None = None, climb: float | None = None,
                   turn_radius: float | None = None, altitude: float | None = None) -> JobResult:
-    """Linear model about the trim the options ask for (see ``run_trim``).
+    """Linear model about the trim the options ask for (see ``run_trim``), a satellite's set
+    point, or a nonlinear ship's approach course.
 
     Returns the ``fossen linearize --json`` document, its text and (``files``) ``A.csv``,
     ``B.csv`` and the per-block matrices.
@@ -26,7 +27,7 @@ def run_linearize(vehicle, *, files: bool = True, speed: float | None = None, cl
 ANALYSIS = Analysis(
     name="linearize",
     run=run_linearize,
-    kinds=("aircraft-linear", "state-space", "aircraft-6dof", "satellite"),
+    kinds=("aircraft-linear", "state-space", "aircraft-6dof", "satellite", *MANEUVERING_KINDS),
     options=TRIM_OPTIONS,
     headline=lambda doc: {"coupling_norm": doc["coupling_norm"]},
     description="numerical linearization and the coupling between the decoupled blocks",
