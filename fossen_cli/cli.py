@@ -160,7 +160,7 @@ def trim_cmd(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = None
 def linearize(vehicle: VehicleArg, speed: SpeedOpt = None, climb: ClimbOpt = None,
               turn_radius: TurnOpt = None, altitude: AltitudeOpt = None, as_json: JsonOpt = False,
               out: OutOpt = None) -> None:
-    """Numerical linearization at the trim (aircraft-6dof) or the set point (satellite)."""
+    """Numerical linearization at a trim (aircraft-6dof), set point (satellite) or approach course."""
     from fossen_cli.jobs import run_job
 
     _finish(run_job("linearize", vehicle, files=out is not None, speed=speed, climb=climb,
