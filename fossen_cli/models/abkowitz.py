@@ -18,8 +18,8 @@ import math
 
 import numpy as np
 
-from fossen_cli.models.actuators import Servo
-from fossen_cli.models.base import Model, Signal
+from fossen_cli.models.actuators import Servo, planar_ship_states, rudder_signals
+from fossen_cli.models.base import Model
 from fossen_cli.models.polynomial import ForcePolynomials, parse_name
 from fossen_cli.units import ANGLE, to_si
 from fossen_cli.vehicles import Vehicle
@@ -140,18 +140,9 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
         """Total speed U (m/s) of a state."""
         return math.hypot(U0 + x[0], x[1])
 
-    states = (
-        Signal("u", "m/s", description="surge speed perturbation about U0"),
-        Signal("v", "m/s", description="sway speed"),
-        Signal("r", "rad/s", description="yaw rate"),
-        Signal("x", "m", role="integrator", description="north position"),
-        Signal("y", "m", role="integrator", description="east position"),
-        Signal("psi", "rad", role="integrator", description="heading"),
-        Signal("delta", "rad", role="actuator", limits=(-servo.max_angle, servo.max_angle),
-               rate_limit=servo.max_rate, description=f"rudder angle, + to starboard; {servo.describe()}"),
-    )
-    inputs = (Signal("delta_c", "rad", role="command", limits=(-servo.max_angle, servo.max_angle),
-                     description="rudder command, + turns to starboard"),)
+    rudder, rudder_command = rudder_signals(servo)
+    states = (*planar_ship_states("surge speed perturbation about U0"), rudder)
+    inputs = (rudder_command,)
     return Model(
         name=vehicle.name, kind=KIND, states=states, inputs=inputs, outputs=states, rhs=rhs,
         condition={"L (m)": L, "U0 (m/s)": U0, "rudder": servo.describe()},

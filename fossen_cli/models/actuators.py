@@ -18,7 +18,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-__all__ = ["Servo"]
+__all__ = ["Servo", "rudder_signals", "planar_ship_states"]
 
 
 @dataclass(frozen=True)
@@ -70,3 +70,28 @@ class Servo:
         if self.max_rate is not None:
             parts.append(f"|rate| ≤ {self.max_rate * angle_unit_per_rad:g} {unit}/s")
         return ", ".join(parts)
+
+
+def rudder_signals(servo: Servo):
+    """The rudder servo state ``delta`` and its command input ``delta_c`` (+ to starboard)."""
+    from fossen_cli.models.base import Signal
+
+    limits = (-servo.max_angle, servo.max_angle)
+    return (Signal("delta", "rad", role="actuator", limits=limits, rate_limit=servo.max_rate,
+                   description=f"rudder angle, + to starboard; {servo.describe()}"),
+            Signal("delta_c", "rad", role="command", limits=limits,
+                   description="rudder command, + turns to starboard"))
+
+
+def planar_ship_states(surge_description: str):
+    """The surge, sway, yaw-rate, position and heading states every ship kind shares."""
+    from fossen_cli.models.base import Signal
+
+    return (
+        Signal("u", "m/s", description=surge_description),
+        Signal("v", "m/s", description="sway speed"),
+        Signal("r", "rad/s", description="yaw rate"),
+        Signal("x", "m", role="integrator", description="north position"),
+        Signal("y", "m", role="integrator", description="east position"),
+        Signal("psi", "rad", role="integrator", description="heading"),
+    )

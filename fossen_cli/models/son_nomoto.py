@@ -27,7 +27,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from fossen_cli.errors import InputError
-from fossen_cli.models.actuators import Servo
+from fossen_cli.models.actuators import Servo, planar_ship_states, rudder_signals
 from fossen_cli.models.base import Model, Signal
 from fossen_cli.models.polynomial import ForcePolynomials, parse_name
 from fossen_cli.units import ANGLE, ROTATION, to_si
@@ -236,26 +236,18 @@ def build(vehicle: Vehicle, speed: float | None = None) -> Model:
         return float(brentq(surge, lo, hi, xtol=1e-12, rtol=1e-14))
 
     n0 = propulsion_for_speed(U0)
+    rudder, rudder_command = rudder_signals(servo)
+    shaft_limits = (-n_max / rps_per_rpm, n_max / rps_per_rpm)
     states = (
-        Signal("u", "m/s", description="surge speed"),
-        Signal("v", "m/s", description="sway speed"),
-        Signal("r", "rad/s", description="yaw rate"),
-        Signal("x", "m", role="integrator", description="north position"),
-        Signal("y", "m", role="integrator", description="east position"),
-        Signal("psi", "rad", role="integrator", description="heading"),
+        *planar_ship_states("surge speed"),
         Signal("p", "rad/s", description="roll rate"),
         Signal("phi", "rad", description="roll angle"),
-        Signal("delta", "rad", role="actuator", limits=(-servo.max_angle, servo.max_angle),
-               rate_limit=servo.max_rate, description=f"rudder angle, + to starboard; {servo.describe()}"),
-        Signal("n", "rpm", role="actuator", limits=(-n_max / rps_per_rpm, n_max / rps_per_rpm),
+        rudder,
+        Signal("n", "rpm", role="actuator", limits=shaft_limits,
                description="shaft speed, first order with speed-dependent time constant"),
     )
-    inputs = (
-        Signal("delta_c", "rad", role="command", limits=(-servo.max_angle, servo.max_angle),
-               description="rudder command, + turns to starboard"),
-        Signal("n_c", "rpm", role="command", limits=(-n_max / rps_per_rpm, n_max / rps_per_rpm),
-               description="shaft speed command"),
-    )
+    inputs = (rudder_command,
+              Signal("n_c", "rpm", role="command", limits=shaft_limits, description="shaft speed command"))
     x0 = np.zeros(10)
     x0[0], x0[9] = U0, n0
     return Model(

@@ -87,6 +87,23 @@ def zigzag_text(z: ZigzagResult) -> str:
     return "\n".join(out)
 
 
+def _run_json(run: ZigzagResult | TurnResult) -> dict:
+    """Keys every maneuver document has: the run, the rudder the servo gave, the approach."""
+    return {
+        "kind": run.kind,
+        "L_m": run.L_m,
+        "duration_s": run.duration_s,
+        "speed_mps": run.approach.speed_mps,
+        "initial_turning_distance_m": run.initial_turning_distance_m,
+        "rudder_applied_deg": float(deg(run.rudder_applied_rad)),
+        "rudder_clipped": run.rudder_clipped,
+        "rudder_limit_deg": float(deg(run.rudder_limit_rad)),
+        "approach": _approach_json(run.approach),
+        "rtol": run.rtol,
+        "atol": run.atol,
+    }
+
+
 def zigzag_json(z: ZigzagResult) -> dict:
     """The ``fossen zigzag --json`` document (keys documented in the README)."""
     return {
@@ -100,18 +117,8 @@ def zigzag_json(z: ZigzagResult) -> dict:
         "time_to_check_yaw_s": z.time_to_check_yaw_s,
         "period_s": z.period_s,
         "speed_loss_pct": z.speed_loss_pct,
-        "speed_mps": z.approach.speed_mps,
-        "initial_turning_distance_m": z.initial_turning_distance_m,
-        "kind": z.kind,
-        "L_m": z.L_m,
-        "duration_s": z.duration_s,
-        "rudder_applied_deg": float(deg(z.rudder_applied_rad)),
-        "rudder_clipped": z.rudder_clipped,
-        "rudder_limit_deg": float(deg(z.rudder_limit_rad)),
+        **_run_json(z),
         "min_speed_mps": z.min_speed_mps,
-        "approach": _approach_json(z.approach),
-        "rtol": z.rtol,
-        "atol": z.atol,
     }
 
 
@@ -233,24 +240,15 @@ def turn_json(t: TurnResult) -> dict:
         "drift_angle_deg": float(deg(t.drift_angle_rad)),
         "time_to_90_s": t.time_to_90_s,
         "time_to_180_s": t.time_to_180_s,
-        "speed_mps": t.approach.speed_mps,
+        **_run_json(t),
         "time_to_10_s": t.time_to_10_s,
-        "initial_turning_distance_m": t.initial_turning_distance_m,
         "max_rudder_deg": float(deg(t.rudder_limit_rad)),
-        "kind": t.kind,
         "side": t.side,
-        "duration_s": t.duration_s,
-        "rudder_applied_deg": float(deg(t.rudder_applied_rad)),
-        "rudder_clipped": t.rudder_clipped,
-        "rudder_limit_deg": float(deg(t.rudder_limit_rad)),
         "fitted_turning_diameter_m": t.fitted_diameter_m,
         "steady_yaw_rate_deg_s": float(deg(t.steady_yaw_rate_rad_s)),
         "sideslip_deg": float(deg(t.sideslip_rad)),
         "steady_roll_deg": None if t.steady_roll_rad is None else float(deg(t.steady_roll_rad)),
         "steady": t.steady,
-        "approach": _approach_json(t.approach),
-        "rtol": t.rtol,
-        "atol": t.atol,
     }
     for _, key, value in _lengths(t):
         doc[key.replace("_m", "_L")] = value / t.L_m
