@@ -14,16 +14,6 @@ from fossen_cli.units import deg
 
 __all__ = ["trim_text", "trim_json", "linearize_text", "linearize_json", "matrices_csv"]
 
-_ANGULAR_UNITS = {"rad": "deg", "rad/s": "deg/s"}
-
-
-def _edge_value(unit: str, value: float) -> tuple[float, str]:
-    """A state or control value as shown at the edges: angles in degrees."""
-    if unit in _ANGULAR_UNITS:
-        return float(deg(value)), _ANGULAR_UNITS[unit]
-    return float(value), unit
-
-
 def _units(result: TrimResult) -> dict:
     from fossen_cli.models.aircraft_6dof import STATE_NAMES
 
